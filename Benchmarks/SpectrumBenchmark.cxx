@@ -2,10 +2,12 @@
 // shift-invert Lanczos with a Krylov space of 2K + 20 and an LDL^T operator on the same matrix.
 //
 //   swm-bench-spectrum MESH K [--baseline] [--patch-size N] [--solver NAME] [--window W]
-//                      [--threads T]
+//                      [--threads T] [--repeats R] [--baseline-repeats B]
 //
 // Prints one JSON line: n, k, seconds, baseline_seconds, ratio, max_residual,
-// max_orthogonality_error, baseline_max_residual, peak_rss_mb.
+// max_orthogonality_error, baseline_max_residual, peak_rss_mb. With --repeats, both solves run R
+// times (the baseline B times, default R) and the times are medians; peak_rss_mb is measured before
+// the baseline runs.
 
 #include "vtkMeshFileReader.h"
 
@@ -29,6 +31,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -85,23 +88,50 @@ double peakResidentMegabytes()
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-} // namespace
+double median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t half = values.size() / 2;
+  return values.size() % 2 ? values[half] : 0.5 * (values[half - 1] + values[half]);
+}
 
-int main(int argc, char** argv)
+long long integerArgument(const std::string& text, const std::string& what)
+{
+  std::size_t used = 0;
+  long long value = 0;
+  try
+  {
+    value = std::stoll(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+  {
+    throw std::invalid_argument(what + " must be an integer, not '" + text + "'");
+  }
+  return value;
+}
+
+int run(int argc, char** argv)
 {
   if (argc < 3)
   {
     std::cerr << "usage: swm-bench-spectrum MESH K [--baseline] [--patch-size N] "
-                 "[--solver sliced|shift-invert|dense|automatic] [--window W] [--threads T]\n";
+                 "[--solver sliced|shift-invert|dense|automatic] [--window W] [--threads T] "
+                 "[--repeats R] [--baseline-repeats B]\n";
     return 2;
   }
   const std::string path = argv[1];
-  const swm::Index count = std::stoll(argv[2]);
+  const swm::Index count = integerArgument(argv[2], "K");
   bool withBaseline = false;
   swm::Index patchSize = 0;
   std::string solverName = "automatic";
   swm::Index window = 40;
   int threads = 1;
+  int repeats = 1;
+  int baselineRepeats = 0;
   for (int i = 3; i < argc; ++i)
   {
     const std::string option = argv[i];
@@ -111,7 +141,7 @@ int main(int argc, char** argv)
     }
     else if (option == "--patch-size" && i + 1 < argc)
     {
-      patchSize = std::stoll(argv[++i]);
+      patchSize = integerArgument(argv[++i], option);
     }
     else if (option == "--solver" && i + 1 < argc)
     {
@@ -119,11 +149,19 @@ int main(int argc, char** argv)
     }
     else if (option == "--window" && i + 1 < argc)
     {
-      window = std::stoll(argv[++i]);
+      window = integerArgument(argv[++i], option);
     }
     else if (option == "--threads" && i + 1 < argc)
     {
-      threads = std::stoi(argv[++i]);
+      threads = static_cast<int>(integerArgument(argv[++i], option));
+    }
+    else if (option == "--baseline-repeats" && i + 1 < argc)
+    {
+      baselineRepeats = static_cast<int>(integerArgument(argv[++i], option));
+    }
+    else if (option == "--repeats" && i + 1 < argc)
+    {
+      repeats = static_cast<int>(integerArgument(argv[++i], option));
     }
     else
     {
@@ -209,10 +247,26 @@ int main(int argc, char** argv)
     return 2;
   }
 
-  auto start = std::chrono::steady_clock::now();
-  const swm::Spectrum spectrum = solver->lowest(k, count);
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (count < 1 || count > k.rows() || threads < 1 || repeats < 1 || window < 2)
+  {
+    std::cerr << "swm-bench-spectrum: need 1 <= K <= n (n = " << k.rows()
+              << "), T >= 1, R >= 1 and W >= 2\n";
+    return 2;
+  }
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point start)
+  { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  std::vector<double> runs;
+  swm::Spectrum spectrum;
+  for (int r = 0; r < repeats; ++r)
+  {
+    const auto start = Clock::now();
+    spectrum = solver->lowest(k, count);
+    runs.push_back(since(start));
+  }
+  const double seconds = median(runs);
+  const double peakMegabytes = peakResidentMegabytes();
   const swm::SpectrumAccuracy accuracy = swm::measureSpectrum(k, spectrum);
 
   nlohmann::json report;
@@ -226,24 +280,50 @@ int main(int argc, char** argv)
     report["fallbacks"] = sliced.fallbacks();
   }
   report["seconds"] = seconds;
+  report["runs"] = runs;
   report["max_residual"] = accuracy.maximumResidual;
   report["max_orthogonality_error"] = accuracy.maximumOrthogonalityError;
   report["norm"] = swm::kirchhoffNorm(k);
   if (withBaseline)
   {
-    start = std::chrono::steady_clock::now();
-    const swm::Spectrum reference = baseline(k, count);
-    const double baselineSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<double> baselineRuns;
+    swm::Spectrum reference;
+    for (int r = 0; r < (baselineRepeats > 0 ? baselineRepeats : repeats); ++r)
+    {
+      const auto start = Clock::now();
+      reference = baseline(k, count);
+      baselineRuns.push_back(since(start));
+    }
+    const double baselineSeconds = median(baselineRuns);
     const swm::SpectrumAccuracy baselineAccuracy = swm::measureSpectrum(k, reference);
     Eigen::VectorXd sorted = reference.values;
     std::sort(sorted.data(), sorted.data() + sorted.size());
     report["baseline_seconds"] = baselineSeconds;
+    report["baseline_runs"] = baselineRuns;
     report["ratio"] = baselineSeconds / seconds;
     report["baseline_max_residual"] = baselineAccuracy.maximumResidual;
     report["max_eigenvalue_difference"] = (sorted - spectrum.values).cwiseAbs().maxCoeff();
   }
-  report["peak_rss_mb"] = peakResidentMegabytes();
+  report["peak_rss_mb"] = peakMegabytes;
+  if (withBaseline)
+  {
+    report["baseline_peak_rss_mb"] = peakResidentMegabytes();
+  }
   std::cout << report.dump() << std::endl;
   return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "swm-bench-spectrum: " << error.what() << "\n";
+    return 1;
+  }
 }
