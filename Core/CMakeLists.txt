@@ -9,13 +9,16 @@ add_library(swm_core STATIC
   swm/Geometry.cxx
   swm/Kirchhoff.cxx
   swm/MeshGraph.cxx
+  swm/MSDM2.cxx
   swm/Message.cxx
   swm/Parallel.cxx
   swm/PatchLayout.cxx
   swm/Resampling.cxx
+  swm/SignedDistance.cxx
   swm/Spectrum.cxx
   swm/SpectrumCache.cxx
   swm/SpectrumSlicing.cxx
+  swm/SurfaceDistance.cxx
   swm/TriangleBVH.cxx
   swm/WatermarkLayout.cxx)
 target_include_directories(swm_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -14,8 +14,11 @@ add_executable(swmCoreTests
   Core/TestExtraction.cxx
   Core/TestMeshGraph.cxx
   Core/TestMessage.cxx
+  Core/TestMSDM2.cxx
   Core/TestPatchLayout.cxx
+  Core/TestSignedDistance.cxx
   Core/TestSpectrum.cxx
+  Core/TestSurfaceDistance.cxx
   Core/TestTriangleBVH.cxx)
 target_link_libraries(swmCoreTests PRIVATE swm_core GTest::gtest_main)
 target_include_directories(swmCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
@@ -29,6 +32,7 @@ gtest_discover_tests(swmCoreTests
 add_executable(swmFilterTests
   Cxx/TestAlignmentPipeline.cxx
   Cxx/TestMeshAttack.cxx
+  Cxx/TestMeshDistortion.cxx
   Cxx/TestMeshFileIO.cxx
   Cxx/TestOFFReader.cxx
   Cxx/TestRobustXMLPolyDataReader.cxx

@@ -155,6 +155,49 @@ std::vector<Point3> vertexNormals(const std::vector<Point3>& points, const Polyg
   return normals;
 }
 
+double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup)
+{
+  double total = 0.0;
+  for (const auto& t : soup.triangles)
+  {
+    total += triangleArea(points, t);
+  }
+  return total;
+}
+
+Index countBoundaryEdges(const PolygonList& polygons)
+{
+  std::vector<std::pair<Index, Index>> edges;
+  edges.reserve(polygons.connectivity.size());
+  for (Index p = 0; p < polygons.size(); ++p)
+  {
+    const Index begin = polygons.offsets[p];
+    const Index end = polygons.offsets[p + 1];
+    for (Index k = begin; k < end; ++k)
+    {
+      const Index a = polygons.connectivity[k];
+      const Index b = polygons.connectivity[k + 1 < end ? k + 1 : begin];
+      if (a != b)
+      {
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  Index boundary = 0;
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    boundary += (j - i == 1) ? 1 : 0;
+    i = j;
+  }
+  return boundary;
+}
+
 std::vector<SurfaceSample> sampleSurface(
   const std::vector<Point3>& points, const TriangleSoup& soup, Index count)
 {

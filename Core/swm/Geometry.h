@@ -34,6 +34,10 @@ struct TriangleSoup
 TriangleSoup triangulate(const PolygonList& polygons);
 
 double triangleArea(const std::vector<Point3>& points, const std::array<Index, 3>& t);
+/// The total area of the triangles.
+double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup);
+/// Edges that belong to exactly one polygon: zero for a closed mesh.
+Index countBoundaryEdges(const PolygonList& polygons);
 /// Unit normal (zero for a degenerate triangle).
 Point3 triangleNormal(const std::vector<Point3>& points, const std::array<Index, 3>& t);
 

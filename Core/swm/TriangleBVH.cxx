@@ -28,14 +28,22 @@ Vector cross(const Vector& a, const Vector& b)
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 
-/// Squared distance from p to triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
-double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c)
+/// Squared distance from p to triangle abc, and the barycentric weights of the closest point
+/// (Ericson, Real-Time Collision Detection, 5.1.5). A closest point on an edge or a vertex gets
+/// exact zeros for the other weights.
+double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c,
+  std::array<double, 3>& weights)
 {
   const Vector ab = subtract(b, a);
   const Vector ac = subtract(c, a);
   const Vector ap = subtract(p, a);
   const auto at = [&](double v, double w)
   {
+    weights = { 1.0 - v - w, v, w };
+    if (v + w == 1.0)
+    {
+      weights[0] = 0.0;
+    }
     Vector q{ a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1],
       a[2] + v * ab[2] + w * ac[2] };
     const Vector d = subtract(p, q);
@@ -45,6 +53,7 @@ double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3&
   const double d2 = dot(ac, ap);
   if (d1 <= 0.0 && d2 <= 0.0)
   {
+    weights = { 1.0, 0.0, 0.0 };
     return dot(ap, ap);
   }
   const Vector bp = subtract(p, b);
@@ -52,6 +61,7 @@ double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3&
   const double d4 = dot(ac, bp);
   if (d3 >= 0.0 && d4 <= d3)
   {
+    weights = { 0.0, 1.0, 0.0 };
     return dot(bp, bp);
   }
   const double vc = d1 * d4 - d3 * d2;
@@ -64,6 +74,7 @@ double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3&
   const double d6 = dot(ac, cp);
   if (d6 >= 0.0 && d5 <= d6)
   {
+    weights = { 0.0, 0.0, 1.0 };
     return dot(cp, cp);
   }
   const double vb = d5 * d2 - d1 * d6;
@@ -75,13 +86,19 @@ double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3&
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
   {
     const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return at(1.0 - w, w);
+    const double distance = at(1.0 - w, w);
+    weights[0] = 0.0;
+    return distance;
   }
   const double denominator = va + vb + vc;
   if (!(denominator != 0.0))
   {
     // Degenerate triangle: the nearest of its vertices will do.
-    return std::min({ dot(ap, ap), dot(bp, bp), dot(cp, cp) });
+    const double squared[3] = { dot(ap, ap), dot(bp, bp), dot(cp, cp) };
+    const int nearest = static_cast<int>(std::min_element(squared, squared + 3) - squared);
+    weights = { 0.0, 0.0, 0.0 };
+    weights[nearest] = 1.0;
+    return squared[nearest];
   }
   return at(vb / denominator, vc / denominator);
 }
@@ -224,6 +241,7 @@ TriangleBVH::TriangleBVH(const std::vector<Point3>& points, const PolygonList& p
     sorted[i] = this->Triangles[order[i]];
   }
   this->Triangles.swap(sorted);
+  this->TriangleIds.swap(order);
 }
 
 bool TriangleBVH::intersectSegment(const Point3& from, const Point3& to, double& t) const
@@ -295,11 +313,19 @@ bool TriangleBVH::intersectSegment(const Point3& from, const Point3& to, double&
 
 double TriangleBVH::closestDistance(const Point3& p) const
 {
+  return this->closestPoint(p).distance;
+}
+
+TriangleBVH::Closest TriangleBVH::closestPoint(const Point3& p) const
+{
+  Closest closest;
   if (this->Nodes.empty())
   {
-    return std::numeric_limits<double>::infinity();
+    return closest;
   }
   double best = std::numeric_limits<double>::infinity();
+  Index bestLeafTriangle = -1;
+  std::array<double, 3> bestWeights{};
   Index stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -323,12 +349,34 @@ double TriangleBVH::closestDistance(const Point3& p) const
     }
     for (Index i = node.first; i < node.first + node.count; ++i)
     {
-      best = std::min(best,
-        squaredDistanceToTriangle(p, this->Points[this->Triangles[i][0]],
-          this->Points[this->Triangles[i][1]], this->Points[this->Triangles[i][2]]));
+      std::array<double, 3> weights;
+      const double squared = squaredDistanceToTriangle(p, this->Points[this->Triangles[i][0]],
+        this->Points[this->Triangles[i][1]], this->Points[this->Triangles[i][2]], weights);
+      if (squared < best)
+      {
+        best = squared;
+        bestLeafTriangle = i;
+        bestWeights = weights;
+      }
     }
   }
-  return std::sqrt(best);
+  if (bestLeafTriangle < 0)
+  {
+    return closest;
+  }
+  closest.distance = std::sqrt(best);
+  closest.triangle = this->TriangleIds[bestLeafTriangle];
+  closest.vertices = this->Triangles[bestLeafTriangle];
+  closest.weights = bestWeights;
+  for (int a = 0; a < 3; ++a)
+  {
+    closest.point[a] = 0.0;
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      closest.point[a] += bestWeights[corner] * this->Points[closest.vertices[corner]][a];
+    }
+  }
+  return closest;
 }
 
 } // namespace swm

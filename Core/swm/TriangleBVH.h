@@ -5,6 +5,7 @@
 #include "swm/SurfaceQuery.h"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace swm
@@ -29,6 +30,21 @@ public:
   bool intersectSegment(const Point3& from, const Point3& to, double& t) const override;
   double closestDistance(const Point3& p) const override;
 
+  /// The nearest point of the surface to a query point.
+  struct Closest
+  {
+    Point3 point{ 0.0, 0.0, 0.0 };
+    double distance = std::numeric_limits<double>::infinity();
+    /// The triangle, numbered as in triangulate(polygons), and its corners.
+    Index triangle = -1;
+    std::array<Index, 3> vertices{ -1, -1, -1 };
+    /// Barycentric weights of `point` over `vertices`. On an edge or at a corner, the weights
+    /// of the other corners are exactly zero, which tells the nearest feature apart.
+    std::array<double, 3> weights{ 0.0, 0.0, 0.0 };
+  };
+  /// `distance` is infinite, and `triangle` is -1, when the surface has no triangles.
+  Closest closestPoint(const Point3& p) const;
+
   Index numberOfTriangles() const { return static_cast<Index>(this->Triangles.size()); }
 
 private:
@@ -45,6 +61,8 @@ private:
 
   std::vector<Point3> Points;
   std::vector<std::array<Index, 3>> Triangles;
+  /// For each triangle in leaf order, its number in triangulate(polygons).
+  std::vector<Index> TriangleIds;
   std::vector<Node> Nodes;
   /// Relative tolerance of the intersection tests, scaled to the model in absolute terms.
   double Tolerance = 0.0;

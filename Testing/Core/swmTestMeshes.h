@@ -5,8 +5,10 @@
 
 #include "swm/Types.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -45,6 +47,69 @@ inline SurfaceMesh grid(Index nx, Index ny, bool quads = false)
         mesh.polygons.add({ a, c, d });
       }
     }
+  }
+  return mesh;
+}
+
+/// A sphere of the given radius about the origin: an icosahedron whose triangles are split
+/// into four `levels` times, every vertex pushed onto the sphere. 10 * 4^levels + 2 vertices.
+inline SurfaceMesh icosphere(int levels, double radius = 1.0)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  SurfaceMesh mesh;
+  const double corners[12][3] = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
+    { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 },
+    { -t, 0, -1 }, { -t, 0, 1 } };
+  for (const auto& c : corners)
+  {
+    mesh.points.push_back({ c[0], c[1], c[2] });
+  }
+  std::vector<std::array<Index, 3>> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
+    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
+    { 8, 6, 7 }, { 9, 8, 1 } };
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<Index, Index>, Index> middle;
+    const auto midpoint = [&](Index a, Index b)
+    {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto found = middle.find(key);
+      if (found != middle.end())
+      {
+        return found->second;
+      }
+      const Point3& p = mesh.points[a];
+      const Point3& q = mesh.points[b];
+      mesh.points.push_back({ 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]) });
+      const Index id = static_cast<Index>(mesh.points.size()) - 1;
+      middle.emplace(key, id);
+      return id;
+    };
+    std::vector<std::array<Index, 3>> finer;
+    for (const auto& f : faces)
+    {
+      const Index ab = midpoint(f[0], f[1]);
+      const Index bc = midpoint(f[1], f[2]);
+      const Index ca = midpoint(f[2], f[0]);
+      finer.push_back({ f[0], ab, ca });
+      finer.push_back({ f[1], bc, ab });
+      finer.push_back({ f[2], ca, bc });
+      finer.push_back({ ab, bc, ca });
+    }
+    faces.swap(finer);
+  }
+  for (Point3& p : mesh.points)
+  {
+    const double norm = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] *= radius / norm;
+    }
+  }
+  for (const auto& f : faces)
+  {
+    mesh.polygons.add({ f[0], f[1], f[2] });
   }
   return mesh;
 }
