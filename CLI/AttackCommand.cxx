@@ -55,6 +55,12 @@ const std::vector<TypeInfo>& attackTypes()
       { { "--scheme", "midpoint, loop or butterfly (loop)" } } },
     { "crop", vtkMeshAttack::CROP, "a plane cut from a random direction",
       { { "--fraction", "share of the area removed (0.3)" }, { "--seed", "random seed (1)" } } },
+    { "sinc", vtkMeshAttack::WINDOWED_SINC_SMOOTHING, "windowed-sinc smoothing",
+      { { "--iterations", "steps (20)" },
+        { "--passband", "pass band between 0 and 2; lower smooths more (0.1)" } } },
+    { "remesh", vtkMeshAttack::IMPLICIT_REMESHING,
+      "re-extract the surface from its signed distance sampled on a grid",
+      { { "--vertex-ratio", "output vertices per input vertex (1)" } } },
   };
   return types;
 }
@@ -142,7 +148,10 @@ void configure(vtkMeshAttack* filter, const Stage& stage)
   }
   filter->SetNoiseDistribution(
     distribution == "gaussian" ? vtkMeshAttack::GAUSSIAN : vtkMeshAttack::UNIFORM);
-  filter->SetIterations(static_cast<int>(number(stage, "--iterations", 10)));
+  filter->SetIterations(static_cast<int>(
+    number(stage, "--iterations", type.attackType == vtkMeshAttack::SMOOTHING ? 10 : 20)));
+  filter->SetPassBand(number(stage, "--passband", 0.1));
+  filter->SetRemeshVertexRatio(number(stage, "--vertex-ratio", 1.0));
   filter->SetLambda(number(stage, "--lambda", 0.03));
   filter->SetQuantizationBits(static_cast<int>(number(stage, "--bits", 10)));
   filter->SetMinimumScale(number(stage, "--min-scale", 0.5));

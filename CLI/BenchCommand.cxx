@@ -1,3 +1,4 @@
+#include "Bench.h"
 #include "CommandSupport.h"
 #include "Commands.h"
 
@@ -12,41 +13,25 @@
 #include "vtkPolyData.h"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 namespace swmcli
+{
+namespace bench
 {
 
 namespace
 {
 
-struct BenchOptions
-{
-  std::string data;
-  std::string out = "spectral-watermark-bench";
-  bool timing = false;
-  bool force = false;
-  int repeats = 3;
-};
-
 double seconds(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
 double peakResidentMegabytes()
@@ -56,11 +41,13 @@ double peakResidentMegabytes()
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
+} // namespace
+
 /// Embed and extract wall times for the paper's horse case, at 1 and 2 threads.
-nlohmann::json runTiming(const BenchOptions& options)
+nlohmann::json runTiming(const Settings& settings)
 {
   namespace fs = std::filesystem;
-  const std::string path = (fs::path(dataDirectory(options.data)) / "horse.ply").string();
+  const std::string path = (fs::path(dataDirectory(settings.data)) / "horse.ply").string();
   vtkSmartPointer<vtkPolyData> horse = readMesh(path);
   nlohmann::json rows = nlohmann::json::array();
   for (const int threads : { 1, 2 })
@@ -68,7 +55,7 @@ nlohmann::json runTiming(const BenchOptions& options)
     std::vector<double> embedTimes;
     std::vector<double> extractTimes;
     int bitErrors = -1;
-    for (int r = 0; r < options.repeats; ++r)
+    for (int r = 0; r < settings.timingRepeats; ++r)
     {
       auto start = std::chrono::steady_clock::now();
       auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
@@ -107,38 +94,125 @@ nlohmann::json runTiming(const BenchOptions& options)
       { "extract_runs", extractTimes }, { "bit_errors", bitErrors } });
     std::printf("horse, 5 patches of 7000, 32 bits: %d thread%s: embed %.2f s, extract %.2f s "
                 "(medians of %d), %d bit errors\n",
-      threads, threads > 1 ? "s" : "", median(embedTimes), median(extractTimes), options.repeats,
-      bitErrors);
+      threads, threads > 1 ? "s" : "", median(embedTimes), median(extractTimes),
+      settings.timingRepeats, bitErrors);
+    std::fflush(stdout);
   }
   return { { "case", "horse, 5 patches of 7000 vertices, 32 bits, chip rate 10, beta 0.001" },
     { "rows", rows }, { "peak_rss_mb", peakResidentMegabytes() } };
 }
 
-void runBench(const BenchOptions& options)
+} // namespace bench
+
+namespace
+{
+
+struct BenchOptions
+{
+  bench::Settings settings;
+  std::vector<std::string> only;
+  bool timingOnly = false;
+  bool seedsGiven = false;
+};
+
+/// The request as a command line, without folders (which are this machine's business).
+std::string describe(const BenchOptions& options)
+{
+  const bench::Settings& s = options.settings;
+  std::string line = "spectral-watermark bench";
+  line += s.quick ? " --quick" : "";
+  for (const std::string& part : options.only)
+  {
+    line += " --only " + part;
+  }
+  if (!s.models.empty())
+  {
+    line += " --models";
+    for (const std::string& m : s.models)
+    {
+      line += " " + m;
+    }
+  }
+  line += options.seedsGiven ? " --seeds " + std::to_string(s.seeds) : "";
+  line += s.threads ? " --threads " + std::to_string(s.threads) : "";
+  return line;
+}
+
+void runBench(BenchOptions& options)
 {
   namespace fs = std::filesystem;
-  if (!options.timing)
+  bench::Settings& s = options.settings;
+  if (options.timingOnly)
   {
-    throw CommandError("choose what to run: --timing");
+    options.only.push_back("timing");
+  }
+  s.commandLine = describe(options);
+  if (!options.only.empty())
+  {
+    s.paper = s.grid = s.timing = false;
+    for (const std::string& part : options.only)
+    {
+      (part == "paper" ? s.paper : part == "grid" ? s.grid : s.timing) = true;
+    }
+  }
+  else if (s.quick)
+  {
+    s.timing = false;
+  }
+  if (s.models.empty())
+  {
+    s.models = s.quick ? std::vector<std::string>{ "spot" }
+                       : std::vector<std::string>{ "bunny", "horse", "elephant", "cow", "spot" };
+  }
+  if (s.quick && !options.seedsGiven)
+  {
+    s.seeds = 1;
   }
   std::error_code status;
-  fs::create_directories(options.out, status);
+  fs::create_directories(s.out, status);
   if (status)
   {
-    throw CommandError("cannot create the folder " + options.out + ": " + status.message());
+    throw CommandError("cannot create the folder " + s.out + ": " + status.message());
   }
-  const std::string file = (fs::path(options.out) / "timing.json").string();
-  // Checked before the long run, so a refusal costs nothing.
-  checkWritable(file, options.force, {});
-  nlohmann::json report;
-  report["timing"] = runTiming(options);
-  std::ofstream stream(file);
-  stream << report.dump(2) << "\n";
-  if (!stream)
+  // Checked before the long run, so that a refusal costs nothing.
+  for (const char* name : { "benchmark.md", "results.csv", "trials.csv", "embeddings.csv",
+         "paper.csv", "summary.json", "timing.json" })
   {
-    throw CommandError("cannot write " + file);
+    checkWritableFile((fs::path(s.out) / name).string(), s.force, {});
   }
-  std::printf("wrote %s\n", file.c_str());
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<bench::PaperCase> paper;
+  if (s.paper)
+  {
+    std::printf("== the paper's experiments\n");
+    paper = bench::runPaperCases(s);
+  }
+  bench::GridResults grid;
+  if (s.grid)
+  {
+    std::printf("== the attack grid of the 2010 benchmark\n");
+    grid = bench::runGrid(s);
+  }
+  nlohmann::json timing;
+  if (s.timing)
+  {
+    std::printf("== timings\n");
+    timing = bench::runTiming(s);
+  }
+  bench::writeReport(s, paper, grid, timing);
+  std::printf("benchmark finished in %.0f s\n",
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  int lost = 0;
+  for (const bench::PaperCase& c : paper)
+  {
+    lost += c.found.bitErrors;
+  }
+  if (lost > 0)
+  {
+    throw CommandError(
+      "the paper's experiments lost " + std::to_string(lost) + " bits; they must lose none");
+  }
 }
 
 } // namespace
@@ -146,16 +220,35 @@ void runBench(const BenchOptions& options)
 void addBenchCommand(CLI::App& app)
 {
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* command =
-    app.add_subcommand("bench", "Measure speed and robustness on the bundled meshes");
-  command->add_flag("--timing", options->timing,
-    "Embed and extract wall time for the paper's horse case, with 1 and 2 threads");
-  command->add_option("--repeats", options->repeats, "Runs per measurement; medians are reported")
+  options->settings.out = "spectral-watermark-bench";
+  CLI::App* command = app.add_subcommand("bench",
+    "Robustness and speed: the paper's experiments, the attack grid of the 2010 benchmark under "
+    "its geometric and perceptual protocols, and timings");
+  bench::Settings& s = options->settings;
+  command->add_option("--out", s.out, "Folder for the report, tables and plots")
+    ->capture_default_str();
+  command
+    ->add_option("--models", s.models,
+      "Models of the grid: bunny horse elephant cow spot (default all; spot with --quick)")
+    ->check(CLI::IsMember({ "bunny", "horse", "elephant", "cow", "spot" }));
+  command->add_option("--seeds", s.seeds, "Seeds (messages and keys) per model and protocol")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 100))
+    ->each([options](const std::string&) { options->seedsGiven = true; });
+  command->add_flag("--quick", s.quick,
+    "The paper's experiments, and the grid on one small model and one seed (minutes)");
+  command->add_option("--only", options->only, "Run only some parts: paper, grid, timing")
+    ->check(CLI::IsMember({ "paper", "grid", "timing" }));
+  command->add_flag("--timing", options->timingOnly,
+    "Only the embed and extract times of the paper's horse case, with 1 and 2 threads");
+  command->add_option("--repeats", s.timingRepeats, "Runs per timing; medians are reported")
     ->capture_default_str()
     ->check(CLI::Range(1, 100));
-  command->add_option("--out", options->out, "Folder for the results")->capture_default_str();
-  command->add_flag("--force", options->force, "Replace results already in the folder");
-  command->add_option("--data", options->data, "Folder of the bundled meshes")
+  command->add_option("--threads", s.threads, "Threads for the grid; 0 uses all cores")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 1024));
+  command->add_flag("--force", s.force, "Replace results already in the folder");
+  command->add_option("--data", s.data, "Folder of the bundled meshes")
     ->check(CLI::ExistingDirectory);
   command->callback([options]() { runBench(*options); });
 }

@@ -2,10 +2,13 @@
 add_executable(spectral-watermark
   AttackCommand.cxx
   BenchCommand.cxx
+  BenchReport.cxx
+  BenchRobustness.cxx
   CommandSupport.cxx
   DemoCommand.cxx
   EmbedCommand.cxx
   ExtractCommand.cxx
+  MetricsCommand.cxx
   PatchesCommand.cxx
   main.cxx)
 target_link_libraries(spectral-watermark
@@ -19,8 +22,12 @@ target_link_libraries(spectral-watermark
 target_compile_definitions(spectral-watermark
   PRIVATE
     SWM_VERSION="${PROJECT_VERSION}"
-    SWM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+    SWM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+    SWM_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py")
 target_compile_options(spectral-watermark PRIVATE ${swm_warning_flags})
 install(TARGETS spectral-watermark RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-install(FILES "${PROJECT_SOURCE_DIR}/Data/bunny_libigl_3485v.off"
+install(FILES "${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/SpectralWatermark")
+# The bundled meshes: the demo and the benchmark read them.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/Data/"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/SpectralWatermark/Data")

@@ -119,6 +119,11 @@ void checkWritable(const std::string& path, bool force, const std::vector<std::s
     throw CommandError(
       "cannot write " + path + ": its extension is none of .ply, .obj, .stl, .vtp, .vtk and .off");
   }
+  checkWritableFile(path, force, inputs);
+}
+
+void checkWritableFile(const std::string& path, bool force, const std::vector<std::string>& inputs)
+{
   for (const std::string& input : inputs)
   {
     if (sameFile(path, input))

@@ -44,6 +44,9 @@ void writeMesh(
 /// command fails before its work rather than after it.
 void checkWritable(const std::string& path, bool force, const std::vector<std::string>& inputs);
 
+/// The same rules for a file of any kind (reports, tables).
+void checkWritableFile(const std::string& path, bool force, const std::vector<std::string>& inputs);
+
 /// The secret key, from --key, --key-file or the SPECTRAL_WATERMARK_KEY environment variable.
 struct KeyOptions
 {

@@ -15,6 +15,7 @@ void addPatchesCommand(CLI::App& app);
 void addEmbedCommand(CLI::App& app);
 void addExtractCommand(CLI::App& app);
 void addAttackCommand(CLI::App& app);
+void addMetricsCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 

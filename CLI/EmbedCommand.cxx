@@ -1,6 +1,7 @@
 #include "CommandSupport.h"
 #include "Commands.h"
 
+#include "vtkMeshDistortion.h"
 #include "vtkSpectralWatermarkEmbed.h"
 #include "vtkWatermarkPatchFilter.h"
 
@@ -34,6 +35,7 @@ struct EmbedOptions
   int bandStart = 1;
   int threads = 0;
   bool force = false;
+  bool skipMetrics = false;
 };
 
 void runEmbed(const EmbedOptions& options)
@@ -91,6 +93,20 @@ void runEmbed(const EmbedOptions& options)
               "maximum %.4f%%\n",
     moved.rmsPercent, moved.maximumPercent);
   std::printf("embedded in %.2f s\n", seconds);
+  if (!options.skipMetrics)
+  {
+    auto metrics = vtkSmartPointer<vtkMeshDistortion>::New();
+    metrics->SetReferenceData(reference);
+    metrics->SetDistortedData(watermarked);
+    metrics->SetNumberOfThreads(options.threads);
+    update(metrics);
+    vtkFieldData* values = metrics->GetOutput()->GetFieldData();
+    std::printf("distortion: MRMS %.5f%% and Hausdorff %.5f%% of the diagonal, vertex SNR "
+                "%.1f dB, MSDM2 %.4f\n",
+      100.0 * values->GetArray("MRMS")->GetTuple1(0),
+      100.0 * values->GetArray("Hausdorff")->GetTuple1(0),
+      values->GetArray("VertexSNR")->GetTuple1(0), values->GetArray("MSDM2")->GetTuple1(0));
+  }
 
   writeMesh(watermarked, options.output, options.force, { options.input });
   writeMesh(reference, options.reference, options.force, { options.input });
@@ -133,6 +149,8 @@ void addEmbedCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::Range(0, 1024));
   command->add_flag("--force", options->force, "Replace OUTPUT and the reference if they exist");
+  command->add_flag("--no-metrics", options->skipMetrics,
+    "Skip the distortion metrics (MRMS, Hausdorff, vertex SNR, MSDM2) after embedding");
   command->callback([options]() { runEmbed(*options); });
 }
 

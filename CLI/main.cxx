@@ -18,6 +18,7 @@ int main(int argc, char** argv)
   swmcli::addEmbedCommand(app);
   swmcli::addExtractCommand(app);
   swmcli::addAttackCommand(app);
+  swmcli::addMetricsCommand(app);
   swmcli::addBenchCommand(app);
   swmcli::addDemoCommand(app);
   try

@@ -2,6 +2,7 @@ set(classes
   vtkConnectivityResample
   vtkMeshAlignPowell
   vtkMeshAttack
+  vtkMeshDistortion
   vtkMeshFileReader
   vtkMeshFileWriter
   vtkOBJMeshReader

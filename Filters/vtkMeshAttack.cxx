@@ -3,28 +3,37 @@
 #include "swmVTKBridge.h"
 
 #include "swm/Attacks.h"
+#include "swm/Geometry.h"
+#include "swm/SignedDistance.h"
+#include "swm/SurfaceDistance.h"
 
 #include "vtkButterflySubdivisionFilter.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCleanPolyData.h"
 #include "vtkClipPolyData.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLinearSubdivisionFilter.h"
 #include "vtkLoopSubdivisionFilter.h"
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkQuadricDecimation.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangle.h"
 #include "vtkTriangleFilter.h"
+#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -166,7 +175,10 @@ int vtkMeshAttack::RequestData(vtkInformation* vtkNotUsed(request),
       case SIMPLIFICATION:
       case SUBDIVISION:
       case CROP:
+      case WINDOWED_SINC_SMOOTHING:
         return this->RemeshingAttack(input, output);
+      case IMPLICIT_REMESHING:
+        return this->ImplicitRemeshing(input, output);
       default:
         vtkErrorMacro("Unknown AttackType " << this->AttackType << ".");
         return 0;
@@ -244,6 +256,17 @@ int vtkMeshAttack::RemeshingAttack(vtkPolyData* input, vtkPolyData* output)
       ok = runFilter(interpolating, triangles(input), output, error);
     }
   }
+  else if (this->AttackType == WINDOWED_SINC_SMOOTHING)
+  {
+    auto smooth = vtkSmartPointer<vtkWindowedSincPolyDataFilter>::New();
+    smooth->SetNumberOfIterations(this->Iterations);
+    smooth->SetPassBand(this->PassBand);
+    smooth->NormalizeCoordinatesOn();
+    smooth->BoundarySmoothingOff();
+    smooth->FeatureEdgeSmoothingOff();
+    smooth->NonManifoldSmoothingOn();
+    ok = runFilter(smooth, input, output, error);
+  }
   else
   {
     // A direction uniform on the sphere, from the seed.
@@ -273,11 +296,107 @@ int vtkMeshAttack::RemeshingAttack(vtkPolyData* input, vtkPolyData* output)
 }
 
 //------------------------------------------------------------------------------
+int vtkMeshAttack::ImplicitRemeshing(vtkPolyData* input, vtkPolyData* output)
+{
+  const std::string noPolygons = swm::bridge::describeMissingPolygons(input);
+  if (!noPolygons.empty())
+  {
+    vtkErrorMacro("Cannot remesh the mesh: " << noPolygons << ".");
+    return 0;
+  }
+  swm::SurfaceMesh mesh;
+  std::string error;
+  swm::bridge::getFinitePoints(input, mesh.points, error);
+  mesh.polygons = swm::bridge::getPolygons(input);
+  const double area = swm::surfaceArea(mesh.points, swm::triangulate(mesh.polygons));
+  if (!(area > 0.0))
+  {
+    vtkErrorMacro("Cannot remesh the mesh: its polygons have no area.");
+    return 0;
+  }
+  // A level set crosses about 1.5 grid edges per squared grid step of surface (the mean of
+  // |nx| + |ny| + |nz| over directions), and puts a vertex on each crossing.
+  const double wanted = this->RemeshVertexRatio * static_cast<double>(input->GetNumberOfPoints());
+  const double spacing = std::sqrt(1.5 * area / wanted);
+  swm::DistanceGrid grid;
+  try
+  {
+    grid = swm::signedDistanceGrid(mesh, spacing);
+  }
+  catch (const swm::Error& e)
+  {
+    vtkErrorMacro("Cannot remesh the mesh: " << e.what() << ".");
+    return 0;
+  }
+  this->UpdateProgress(0.8);
+
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(static_cast<int>(grid.dimensions[0]), static_cast<int>(grid.dimensions[1]),
+    static_cast<int>(grid.dimensions[2]));
+  image->SetOrigin(grid.origin.data());
+  image->SetSpacing(grid.spacing, grid.spacing, grid.spacing);
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName("SignedDistance");
+  values->SetNumberOfValues(static_cast<vtkIdType>(grid.values.size()));
+  std::copy(grid.values.begin(), grid.values.end(), values->GetPointer(0));
+  image->GetPointData()->SetScalars(values);
+  auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> surface = contour->GetOutput();
+
+  if (swm::countBoundaryEdges(mesh.polygons) > 0 && surface->GetNumberOfPoints() > 0)
+  {
+    std::vector<swm::Point3> points;
+    swm::bridge::getFinitePoints(surface, points, error);
+    const std::vector<double> distance = swm::distancesToSurface(points, mesh);
+    // Where the input is open its signed distance flips sign across the holes, and the level
+    // set closes them with sheets. Every cell with a vertex farther than half a grid step from
+    // the input is dropped; a clip would interpolate new vertices whose true distance is
+    // larger.
+    const double farthest = 0.5 * spacing;
+    auto kept = vtkSmartPointer<vtkCellArray>::New();
+    auto cells = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+    for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      cells->GetCurrentCell(size, ids);
+      if (std::all_of(ids, ids + size, [&](vtkIdType id) { return distance[id] <= farthest; }))
+      {
+        kept->InsertNextCell(size, ids);
+      }
+    }
+    auto near = vtkSmartPointer<vtkPolyData>::New();
+    near->SetPoints(surface->GetPoints());
+    near->SetPolys(kept);
+    auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+    clean->PointMergingOff(); // only drops the points no cell uses
+    if (!runFilter(clean, near, surface, error))
+    {
+      vtkErrorMacro("Cannot remesh the mesh: " << error << ".");
+      return 0;
+    }
+  }
+  if (surface->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("The remeshing left nothing of the mesh.");
+    return 0;
+  }
+  output->ShallowCopy(surface);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 void vtkMeshAttack::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   const char* names[] = { "Noise", "Smoothing", "Quantization", "Similarity", "Simplification",
-    "Subdivision", "Crop" };
+    "Subdivision", "Crop", "WindowedSincSmoothing", "ImplicitRemeshing" };
   os << indent << "AttackType: " << names[this->AttackType] << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "Amplitude: " << this->Amplitude << "\n";
@@ -293,4 +412,6 @@ void vtkMeshAttack::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetReduction: " << this->TargetReduction << "\n";
   os << indent << "SubdivisionScheme: " << this->SubdivisionScheme << "\n";
   os << indent << "CropFraction: " << this->CropFraction << "\n";
+  os << indent << "PassBand: " << this->PassBand << "\n";
+  os << indent << "RemeshVertexRatio: " << this->RemeshVertexRatio << "\n";
 }

@@ -22,6 +22,13 @@
  * - Crop: removes CropFraction of the surface area with a plane, cut perpendicular to a random
  *   direction drawn from Seed (vtkClipPolyData; the plane's offset is placed at the area
  *   quantile of the triangle centroids).
+ * - WindowedSincSmoothing: vtkWindowedSincPolyDataFilter with PassBand, Iterations times, on
+ *   normalised coordinates, boundaries kept.
+ * - ImplicitRemeshing: the "function-space" attack. The signed distance to the mesh is sampled
+ *   on a regular grid whose spacing gives about RemeshVertexRatio times the input's vertex
+ *   count, and the zero level set is extracted again with vtkFlyingEdges3D. On an open mesh,
+ *   the cells with a vertex farther than half a grid step from the input, which the open
+ *   border creates, are dropped.
  *
  * Noise, smoothing, quantization and similarity move points only: the output has the input's
  * cells and arrays. Random attacks draw from Seed, so the same seed gives the same output.
@@ -50,7 +57,9 @@ public:
     SIMILARITY = 3,
     SIMPLIFICATION = 4,
     SUBDIVISION = 5,
-    CROP = 6
+    CROP = 6,
+    WINDOWED_SINC_SMOOTHING = 7,
+    IMPLICIT_REMESHING = 8
   };
 
   enum SubdivisionSchemes
@@ -70,7 +79,7 @@ public:
   /**
    * The attack. Default NOISE.
    */
-  vtkSetClampMacro(AttackType, int, NOISE, CROP);
+  vtkSetClampMacro(AttackType, int, NOISE, IMPLICIT_REMESHING);
   vtkGetMacro(AttackType, int);
   void SetAttackTypeToNoise() { this->SetAttackType(NOISE); }
   void SetAttackTypeToSmoothing() { this->SetAttackType(SMOOTHING); }
@@ -79,6 +88,8 @@ public:
   void SetAttackTypeToSimplification() { this->SetAttackType(SIMPLIFICATION); }
   void SetAttackTypeToSubdivision() { this->SetAttackType(SUBDIVISION); }
   void SetAttackTypeToCrop() { this->SetAttackType(CROP); }
+  void SetAttackTypeToWindowedSincSmoothing() { this->SetAttackType(WINDOWED_SINC_SMOOTHING); }
+  void SetAttackTypeToImplicitRemeshing() { this->SetAttackType(IMPLICIT_REMESHING); }
   ///@}
 
   ///@{
@@ -102,12 +113,29 @@ public:
 
   ///@{
   /**
-   * Smoothing: relaxation factor (default 0.03) and iterations (default 10).
+   * Smoothing: relaxation factor (default 0.03) and iterations (default 10). Iterations also
+   * counts the steps of windowed-sinc smoothing.
    */
   vtkSetClampMacro(Lambda, double, 0.0, 1.0);
   vtkGetMacro(Lambda, double);
   vtkSetClampMacro(Iterations, int, 0, VTK_INT_MAX);
   vtkGetMacro(Iterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Windowed-sinc smoothing: the pass band, between 0 and 2; lower smooths more. Default 0.1.
+   */
+  vtkSetClampMacro(PassBand, double, 0.0, 2.0);
+  vtkGetMacro(PassBand, double);
+  ///@}
+
+  ///@{
+  /**
+   * Implicit remeshing: the wanted output vertex count relative to the input's. Default 1.
+   */
+  vtkSetClampMacro(RemeshVertexRatio, double, 0.01, 100.0);
+  vtkGetMacro(RemeshVertexRatio, double);
   ///@}
 
   ///@{
@@ -163,6 +191,8 @@ protected:
     vtkInformationVector* outputVector) override;
   /// The attacks that change the connectivity, through VTK filters.
   int RemeshingAttack(vtkPolyData* input, vtkPolyData* output);
+  /// Re-extracts the surface from its sampled signed distance.
+  int ImplicitRemeshing(vtkPolyData* input, vtkPolyData* output);
 
   int AttackType = NOISE;
   int Seed = 1;
@@ -177,6 +207,8 @@ protected:
   double TargetReduction = 0.5;
   int SubdivisionScheme = LOOP;
   double CropFraction = 0.3;
+  double PassBand = 0.1;
+  double RemeshVertexRatio = 1.0;
 
 private:
   vtkMeshAttack(const vtkMeshAttack&) = delete;

@@ -5,6 +5,7 @@ paraview_add_plugin(SpectralWatermark
     ConnectivityResample.xml
     MeshAlignPowell.xml
     MeshAttacks.xml
+    MeshDistortion.xml
     OFFReader.xml
     SpectralWatermarkEmbed.xml
     SpectralWatermarkExtract.xml

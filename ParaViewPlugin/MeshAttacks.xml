@@ -217,5 +217,61 @@
         <ShowInMenu category="Watermarking/Attacks"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MeshWindowedSincSmoothing" class="vtkMeshAttack" label="Mesh Windowed Sinc Smoothing">
+      <Documentation short_help="Smooths with VTK's windowed-sinc filter." long_help="Smooths with VTK's windowed-sinc filter.">
+        vtkWindowedSincPolyDataFilter on normalised coordinates, with boundaries kept: a low-pass filter that shrinks far less than Laplacian smoothing. Lower Pass Band values smooth more. The attack is deterministic, for testing how well a watermark survives.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The mesh to attack.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="AttackType" command="SetAttackType" number_of_elements="1"
+                         default_values="7" panel_visibility="never">
+        <Documentation>Which attack vtkMeshAttack applies; fixed for this filter.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Number of filter steps.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PassBand" command="SetPassBand" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>The pass band, between 0 and 2; lower smooths more.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Watermarking/Attacks"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MeshImplicitRemeshing" class="vtkMeshAttack" label="Mesh Implicit Remeshing">
+      <Documentation short_help="Re-extracts the surface from its signed distance on a grid." long_help="Re-extracts the surface from its signed distance on a grid.">
+        The function-space attack: the signed distance to the mesh is sampled on a regular grid whose spacing gives about Remesh Vertex Ratio times the input's vertex count, and the zero level set is extracted again with flying edges. Every vertex and triangle is new. On an open mesh the level set's parts farther than half a grid step from the input, which open borders create, are clipped away.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The mesh to attack.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="AttackType" command="SetAttackType" number_of_elements="1"
+                         default_values="8" panel_visibility="never">
+        <Documentation>Which attack vtkMeshAttack applies; fixed for this filter.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RemeshVertexRatio" command="SetRemeshVertexRatio" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation>The wanted output vertex count relative to the input's.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Watermarking/Attacks"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -2,3 +2,9 @@ add_test(NAME cli
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.py"
     "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}")
 set_tests_properties(cli PROPERTIES LABELS "cli")
+
+# The quick benchmark: the paper's experiments must lose no bit (a few minutes).
+add_test(NAME bench.quick
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchQuick.py"
+    "$<TARGET_FILE:spectral-watermark>")
+set_tests_properties(bench.quick PROPERTIES LABELS "bench" TIMEOUT 900)

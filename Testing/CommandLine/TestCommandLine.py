@@ -30,7 +30,7 @@ class CommandLine(unittest.TestCase):
     def test_help_lists_every_subcommand(self):
         result = run("--help")
         self.assertEqual(result.returncode, 0)
-        for command in ("patches", "embed", "extract", "attack", "bench", "demo"):
+        for command in ("patches", "embed", "extract", "attack", "metrics", "bench", "demo"):
             self.assertIn(command, result.stdout)
             sub = run(command, "--help")
             self.assertEqual(sub.returncode, 0, sub.stderr)
@@ -94,6 +94,8 @@ class CommandLine(unittest.TestCase):
                      "--message", "0xdeadbeef", "--patch-size", "500")
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("distortion: RMS vertex displacement", result.stdout)
+        self.assertIn("distortion: MRMS", result.stdout)
+        self.assertIn("MSDM2", result.stdout)
         self.assertIn("32 bits", result.stdout)
         self.assertNotIn("cli key", result.stdout + result.stderr)
         self.assertEqual(sorted(os.listdir(self.folder)), ["bunny.ply", "bunny_ref.vtp"])
@@ -193,7 +195,8 @@ class CommandLine(unittest.TestCase):
 
     def test_attack_chains_and_lists_its_types(self):
         usage = run("attack", "--help").stdout
-        for kind in ("noise", "smooth", "quantize", "similarity", "simplify", "subdivide", "crop"):
+        for kind in ("noise", "smooth", "quantize", "similarity", "simplify", "subdivide", "crop",
+                     "sinc", "remesh"):
             self.assertIn("--type " + kind, usage)
         out = self.path("attacked.ply")
         result = run("attack", BUNNY, out, "--type", "simplify", "--ratio", "0.5",
@@ -213,6 +216,42 @@ class CommandLine(unittest.TestCase):
             result = run("attack", BUNNY, self.path("x.ply"), *bad)
             self.assertEqual(result.returncode, 1, bad)
             self.assertIn(message, result.stderr, bad)
+
+    def test_metrics_measure_an_attack(self):
+        noisy = self.path("noisy.ply")
+        self.assertEqual(run("attack", BUNNY, noisy, "--type", "noise", "--amplitude",
+                             "0.003").returncode, 0)
+        result = run("metrics", BUNNY, noisy, "--json")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        report = json.loads(result.stdout)
+        self.assertGreater(report["mrms"], 0.0)
+        self.assertGreaterEqual(report["hausdorff"], report["mrms"])
+        self.assertTrue(report["same_cells"])
+        self.assertGreater(report["vertex_snr_db"], 20.0)
+        self.assertGreater(report["msdm2"], 0.0)
+        self.assertLess(report["msdm2"], 1.0)
+        # Identical meshes: zero distance, infinite SNR (null in JSON).
+        same = json.loads(run("metrics", BUNNY, BUNNY, "--json", "--no-msdm2").stdout)
+        self.assertLess(same["mrms"], 1e-12)
+        self.assertIsNone(same["vertex_snr_db"])
+        self.assertIsNone(same["msdm2"])
+        # A remeshed copy has other cells: no SNR, and the text says why.
+        remeshed = self.path("remeshed.ply")
+        self.assertEqual(run("attack", BUNNY, remeshed, "--type", "remesh").returncode, 0)
+        text = run("metrics", BUNNY, remeshed, "--no-msdm2")
+        self.assertEqual(text.returncode, 0, text.stderr)
+        self.assertIn("not defined", text.stdout)
+        # The distortion map is written once, and never over an input.
+        distortion_map = self.path("map.vtp")
+        self.assertEqual(run("metrics", BUNNY, noisy, "--map", distortion_map).returncode, 0)
+        self.assertTrue(os.path.exists(distortion_map))
+        again = run("metrics", BUNNY, noisy, "--map", distortion_map)
+        self.assertEqual(again.returncode, 1)
+        self.assertIn("--force", again.stderr)
+        over = run("metrics", BUNNY, noisy, "--map", noisy, "--force")
+        self.assertEqual(over.returncode, 1)
+        missing = run("metrics", BUNNY, self.path("nothing.ply"))
+        self.assertNotEqual(missing.returncode, 0)
 
     def test_extract_aligns_and_resamples_an_attacked_mesh(self):
         out, ref = self.embedded()

@@ -1,4 +1,5 @@
 #include "vtkMeshAttack.h"
+#include "vtkMeshDistortion.h"
 
 #include "swmTestSupport.h"
 
@@ -7,11 +8,14 @@
 #include "vtkFieldData.h"
 #include "vtkMassProperties.h"
 #include "vtkMath.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -48,6 +52,33 @@ double area(vtkPolyData* mesh)
   mass->SetInputConnection(triangles->GetOutputPort());
   mass->Update();
   return mass->GetSurfaceArea();
+}
+
+/// Mean distance of the points from the origin, and its RMS deviation.
+struct RadialSpread
+{
+  double mean = 0.0;
+  double deviation = 0.0;
+};
+
+RadialSpread radialSpread(vtkPolyData* mesh)
+{
+  RadialSpread spread;
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<double> radius(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    radius[i] = vtkMath::Norm(p);
+    spread.mean += radius[i] / n;
+  }
+  for (const double r : radius)
+  {
+    spread.deviation += (r - spread.mean) * (r - spread.mean) / n;
+  }
+  spread.deviation = std::sqrt(spread.deviation);
+  return spread;
 }
 
 bool samePoints(vtkPolyData* a, vtkPolyData* b)
@@ -155,6 +186,83 @@ TEST(MeshAttack, NoiseQuantizationAndSimilarityKeepTheCells)
     std::sqrt(vtkMath::Distance2BetweenPoints(a, b) / vtkMath::Distance2BetweenPoints(c, d));
   EXPECT_GE(ratio, 0.5);
   EXPECT_LE(ratio, 2.0);
+}
+
+TEST(MeshAttack, WindowedSincSmoothingKeepsTheCellsAndSmooths)
+{
+  // A noisy sphere: smoothing takes the noise away without shrinking the sphere, which is
+  // what the windowed sinc filter does better than the umbrella operator.
+  auto source = vtkSmartPointer<vtkSphereSource>::New();
+  source->SetThetaResolution(96);
+  source->SetPhiResolution(48);
+  source->Update();
+  vtkPolyData* sphere = source->GetOutput();
+  const auto rough =
+    run(sphere, vtkMeshAttack::NOISE, [](vtkMeshAttack* a) { a->SetAmplitude(0.02); });
+  const auto configure = [](vtkMeshAttack* a)
+  {
+    a->SetIterations(20);
+    a->SetPassBand(0.1);
+  };
+  const auto smooth = run(rough, vtkMeshAttack::WINDOWED_SINC_SMOOTHING, configure);
+  EXPECT_EQ(smooth->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+  EXPECT_EQ(smooth->GetNumberOfPolys(), sphere->GetNumberOfPolys());
+  const RadialSpread before = radialSpread(rough);
+  const RadialSpread after = radialSpread(smooth);
+  EXPECT_LT(after.deviation, 0.35 * before.deviation) // measured 0.28
+    << after.deviation << " against " << before.deviation;
+  EXPECT_NEAR(after.mean, before.mean, 0.01 * before.mean);
+  EXPECT_TRUE(samePoints(smooth, run(rough, vtkMeshAttack::WINDOWED_SINC_SMOOTHING, configure)));
+}
+
+TEST(MeshAttack, ImplicitRemeshingKeepsTheShapeAndTheVertexCount)
+{
+  vtkSmartPointer<vtkPolyData> bunny =
+    swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
+  for (const double ratio : { 1.0, 0.5 })
+  {
+    auto filter = vtkSmartPointer<vtkMeshAttack>::New();
+    filter->SetInputData(bunny);
+    filter->SetAttackTypeToImplicitRemeshing();
+    filter->SetRemeshVertexRatio(ratio);
+    swmtest::MessageCatcher catcher(filter);
+    filter->Update();
+    EXPECT_EQ(catcher.errors(), "");
+    vtkPolyData* remeshed = filter->GetOutput();
+    EXPECT_NEAR(static_cast<double>(remeshed->GetNumberOfPoints()) / bunny->GetNumberOfPoints(),
+      ratio, 0.15 * ratio);
+    // This bunny is coarse: a grid step of about its edge length rounds off the tips of the
+    // ears, which is where the Hausdorff distance and the lost area come from (measured 0.17%
+    // MRMS, 1.6% Hausdorff and 3.8% of the area at ratio 1; 0.34%, 2.6% and 6.3% at 0.5).
+    const swmtest::Distances d = swmtest::surfaceDistances(bunny, remeshed);
+    EXPECT_LT(d.mrms, 0.0025 / ratio) << "ratio " << ratio;
+    EXPECT_LT(d.hausdorff, 0.02 / ratio) << "ratio " << ratio;
+    EXPECT_NEAR(area(remeshed) / area(bunny), 1.0, 0.05 / ratio) << "ratio " << ratio;
+  }
+}
+
+TEST(MeshAttack, ImplicitRemeshingOfAnOpenMeshAddsNoSheets)
+{
+  // The scanned bunny has holes in its base: its signed distance changes sign across the
+  // planes through the holes' borders, which must not come back as surface.
+  vtkSmartPointer<vtkPolyData> bunny =
+    swmtest::readMesh(swmtest::testDataFile("bun_zipper_res3.ply"));
+  const auto remeshed = run(bunny, vtkMeshAttack::IMPLICIT_REMESHING);
+  EXPECT_NEAR(
+    static_cast<double>(remeshed->GetNumberOfPoints()) / bunny->GetNumberOfPoints(), 1.0, 0.2);
+  // No vertex lies farther than half a grid step from the input: a sheet across a hole would.
+  const double step = std::sqrt(1.5 * area(bunny) / bunny->GetNumberOfPoints());
+  auto distortion = vtkSmartPointer<vtkMeshDistortion>::New();
+  distortion->SetReferenceData(bunny);
+  distortion->SetDistortedData(remeshed);
+  distortion->ComputeMSDM2Off();
+  distortion->Update();
+  vtkDataArray* distance = distortion->GetOutput()->GetPointData()->GetArray("DistanceToReference");
+  ASSERT_NE(distance, nullptr);
+  EXPECT_LE(distance->GetRange()[1], 0.5 * step);
+  // Away from the holes the surface is kept, and the holes stay open.
+  EXPECT_LT(swmtest::surfaceDistances(bunny, remeshed).mrms, 0.005);
+  EXPECT_NEAR(area(remeshed) / area(bunny), 1.0, 0.08);
 }
 
 TEST(MeshAttack, BadInputsAreErrors)

@@ -3,6 +3,7 @@
 
 // Helpers shared by the filter tests: bundled meshes, and catching VTK's error messages.
 
+#include "vtkMeshDistortion.h"
 #include "vtkMeshFileReader.h"
 #include "vtkSpectralWatermarkEmbed.h"
 #include "vtkSpectralWatermarkExtract.h"
@@ -12,6 +13,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
@@ -22,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <string>
 
 namespace swmtest
@@ -171,6 +174,46 @@ inline Extracted extract(
   Extracted result = readExtraction(filter, catcher);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+/// RMS distance between corresponding points of two meshes with the same points.
+inline double rmsPointDistance(vtkPolyData* a, vtkPolyData* b)
+{
+  EXPECT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    sum +=
+      (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+  }
+  return std::sqrt(sum / static_cast<double>(a->GetNumberOfPoints()));
+}
+
+/// Surface distances relative to the first mesh's bounding-box diagonal (vtkMeshDistortion).
+struct Distances
+{
+  double mrms = -1.0;
+  double hausdorff = -1.0;
+};
+
+inline Distances surfaceDistances(vtkPolyData* reference, vtkPolyData* other)
+{
+  auto filter = vtkSmartPointer<vtkMeshDistortion>::New();
+  filter->SetReferenceData(reference);
+  filter->SetDistortedData(other);
+  filter->ComputeMSDM2Off();
+  filter->Update();
+  Distances d;
+  vtkFieldData* fields = filter->GetOutput()->GetFieldData();
+  if (fields->GetArray("MRMS") && fields->GetArray("Hausdorff"))
+  {
+    d.mrms = fields->GetArray("MRMS")->GetTuple1(0);
+    d.hausdorff = fields->GetArray("Hausdorff")->GetTuple1(0);
+  }
+  return d;
 }
 
 /// Bit errors between a message written as 0x... or 0b... and a string of 0 and 1.

@@ -7,6 +7,14 @@ set_tests_properties(python.import PROPERTIES
   ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
   LABELS "python")
 
+# The package's plain-Python functions, in Debian's Python and in pvpython.
+add_test(NAME python.pipeline-functions
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPipelineFunctions.py"
+    "${SWM_DATA_DIR}")
+set_tests_properties(python.pipeline-functions PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
+  LABELS "python")
+
 # The documented chip derivation, written out independently, gives the C++ test vector.
 add_test(NAME python.chip-derivation
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestChipDerivation.py"
@@ -25,6 +33,12 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
     COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestImport.py" "${SWM_DATA_DIR}")
   set_tests_properties(paraview.import PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
+    LABELS "python;paraview")
+  add_test(NAME paraview.pipeline-functions
+    COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestPipelineFunctions.py" "${SWM_DATA_DIR}")
+  set_tests_properties(paraview.pipeline-functions PROPERTIES
     ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
     LABELS "python;paraview")
 endif ()

@@ -88,3 +88,26 @@ assert fields.GetArray("BitErrors").GetValue(0) == 0
 alignment = servermanager.Fetch(aligned).GetFieldData()
 assert alignment.GetArray("PatchAlignmentMatrices").GetNumberOfTuples() == 16 * centers.GetNumberOfTuples()
 print("Mesh Align Powell and Connectivity Resample recover the message after a similarity transform")
+
+# The newer attacks and Mesh Distortion on the watermarked bunny.
+sinc = MeshWindowedSincSmoothing(Input=OutputPort(embed, 0))
+sinc.PassBand = 0.1
+sinc.UpdatePipeline()
+assert sinc.GetDataInformation().GetNumberOfPoints() == 3485
+remeshed = MeshImplicitRemeshing(Input=OutputPort(embed, 0))
+remeshed.RemeshVertexRatio = 0.5
+remeshed.UpdatePipeline()
+count = remeshed.GetDataInformation().GetNumberOfPoints()
+assert 0.4 * 3485 < count < 0.6 * 3485, count
+distortion = MeshDistortion(Reference=OutputPort(embed, 1), Distorted=OutputPort(embed, 0))
+distortion.UpdatePipeline()
+measured = servermanager.Fetch(distortion, idx=0)
+mrms = measured.GetFieldData().GetArray("MRMS").GetValue(0)
+msdm2 = measured.GetFieldData().GetArray("MSDM2").GetValue(0)
+assert 0 < mrms < 0.001, mrms
+assert 0 < msdm2 < 1, msdm2
+assert measured.GetPointData().GetScalars().GetName() == "MSDM2"
+metrics = servermanager.Fetch(distortion, idx=1)
+assert metrics.IsA("vtkTable") and metrics.GetColumnByName("Metric") is not None
+print("Mesh Distortion: MRMS %.5f%% of the diagonal, MSDM2 %.4f; remeshing gave %d vertices"
+      % (100 * mrms, msdm2, count))

@@ -13,7 +13,8 @@ vtk_module_wrap_python(
   INSTALL_HEADERS     OFF)
 
 set(swm_python_files
-  __init__.py)
+  __init__.py
+  pipeline.py)
 foreach (file IN LISTS swm_python_files)
   configure_file(
     "${CMAKE_CURRENT_SOURCE_DIR}/spectralwatermark/${file}"

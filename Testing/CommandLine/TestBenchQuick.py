@@ -1,0 +1,48 @@
+"""`spectral-watermark bench --quick`: the paper's cases lose no bit, and the report is whole."""
+
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+program, = sys.argv[1:]
+folder = tempfile.mkdtemp(prefix="swm-bench-")
+result = subprocess.run([program, "bench", "--quick", "--out", folder], text=True,
+                        capture_output=True, timeout=900)
+print(result.stdout)
+print(result.stderr, file=sys.stderr)
+assert result.returncode == 0, "bench --quick failed (status %d)" % result.returncode
+
+with open(os.path.join(folder, "paper.csv"), newline="") as f:
+    paper = list(csv.DictReader(f))
+assert len(paper) == 8, len(paper)
+for case in paper:
+    assert case["bit_errors"] == "0", case
+
+with open(os.path.join(folder, "results.csv"), newline="") as f:
+    rows = list(csv.DictReader(f))
+protocols = {r["protocol"] for r in rows}
+assert protocols == {"geometric", "perceptual"}, protocols
+assert len(rows) == 2 * 36, len(rows)
+
+with open(os.path.join(folder, "embeddings.csv"), newline="") as f:
+    embeddings = {r["protocol"]: r for r in csv.DictReader(f)}
+geometric = float(embeddings["geometric"]["mrms_mean"])
+assert 0.00017 < geometric <= 0.0002, geometric
+perceptual = float(embeddings["perceptual"]["msdm2_mean"])
+assert 0.15 < perceptual < 0.25, perceptual
+
+summary = json.load(open(os.path.join(folder, "summary.json")))
+assert summary["paper_bits_lost"] == 0
+report = open(os.path.join(folder, "benchmark.md")).read()
+for heading in ("## Summary", "## The paper's experiments", "## Published figures on Venus"):
+    assert heading in report, heading
+plots = [name for name in os.listdir(folder) if name.endswith(".png")]
+assert len(plots) >= 10, plots
+
+again = subprocess.run([program, "bench", "--quick", "--only", "paper", "--out", folder],
+                       text=True, capture_output=True)
+assert again.returncode == 1 and "--force" in again.stderr, again.stderr
+print("bench --quick: the paper's cases are clean and the report is complete")

@@ -1,0 +1,58 @@
+"""The plain-Python functions of the spectralwatermark package, end to end."""
+
+import os
+import sys
+import tempfile
+
+import spectralwatermark as swm
+
+data = sys.argv[1]
+bunny = swm.read_mesh(os.path.join(data, "bunny_libigl_3485v.off"))
+assert bunny.GetNumberOfPoints() == 3485
+
+watermarked, reference = swm.embed(bunny, key="python key", message="0xbadc0ffee",
+                                   patch_size=500, chip_rate=3, strength=0.002)
+assert watermarked.GetNumberOfPoints() == 3485
+assert reference.GetFieldData().GetArray("WatermarkMessageLength").GetValue(0) == 36
+
+measured = swm.distortion(reference, watermarked)
+assert 0 < measured["mrms"] < 0.001, measured
+assert measured["hausdorff"] >= measured["mrms"]
+assert measured["vertex_snr_db"] > 40, measured
+assert 0 < measured["msdm2"] < 1, measured
+
+# Through a chain of attacks, then a wrong key.
+attacked = swm.attack(swm.attack(watermarked, "noise", amplitude=0.002, seed=3),
+                      "similarity", seed=5)
+found = swm.extract(reference, attacked, key="python key", expected="0xbadc0ffee")
+assert found["message"] == "0xbadc0ffee", found
+assert found["bit_errors"] == 0 and found["detected"], found
+assert not swm.extract(reference, attacked, key="other key")["detected"]
+remeshed = swm.attack(watermarked, "simplify", ratio=0.5)
+found = swm.extract(reference, remeshed, key="python key", expected="0xbadc0ffee")
+assert found["bit_errors"] <= 2, found
+assert swm.distortion(reference, remeshed, msdm2=False)["vertex_snr_db"] is None
+
+# Writing refuses to replace a file unless asked.
+folder = tempfile.mkdtemp(prefix="swm-python-")
+path = os.path.join(folder, "w.ply")
+swm.write_mesh(watermarked, path)
+try:
+    swm.write_mesh(watermarked, path)
+    raise AssertionError("an existing file was overwritten")
+except swm.SpectralWatermarkError as error:
+    assert "exists" in str(error), error
+swm.write_mesh(watermarked, path, overwrite=True)
+
+# Errors are exceptions, never empty results.
+for call, kind in ((lambda: swm.read_mesh(os.path.join(folder, "missing.ply")),
+                    swm.SpectralWatermarkError),
+                   (lambda: swm.attack(bunny, "melt"), ValueError),
+                   (lambda: swm.attack(bunny, "noise", loudness=3), ValueError),
+                   (lambda: swm.embed(bunny, key="", message="0x1"), swm.SpectralWatermarkError)):
+    try:
+        call()
+        raise AssertionError("no error from a bad call")
+    except kind:
+        pass
+print("read, embed, attack, extract, distortion and write work from Python")

@@ -1,0 +1,214 @@
+"""Plain-Python entry points for the usual jobs: read, embed, extract, attack and measure.
+
+Each function runs the module's VTK filters and returns VTK data objects or dictionaries, and
+raises ``SpectralWatermarkError`` with VTK's message when a filter fails, so that a script
+never carries on with an empty result::
+
+    import spectralwatermark as swm
+    mesh = swm.read_mesh("bunny.ply")
+    watermarked, reference = swm.embed(mesh, key="secret", message="0xdeadbeef")
+    attacked = swm.attack(watermarked, "noise", amplitude=0.003)
+    print(swm.extract(reference, attacked, key="secret")["message"])
+    print(swm.distortion(reference, watermarked))
+"""
+
+from .SpectralWatermarkFilters import (
+    vtkConnectivityResample,
+    vtkMeshAlignPowell,
+    vtkMeshAttack,
+    vtkMeshDistortion,
+    vtkMeshFileReader,
+    vtkMeshFileWriter,
+    vtkSpectralWatermarkEmbed,
+    vtkSpectralWatermarkExtract,
+    vtkWatermarkPatchFilter,
+)
+
+from vtkmodules.vtkCommonCore import vtkCommand
+
+_VTK_STRING = 13  # vtkType.h: observers with this CallDataType receive the message text
+
+
+class SpectralWatermarkError(RuntimeError):
+    """A filter of the pipeline reported an error."""
+
+
+def _run(algorithm):
+    """Update `algorithm`, turning its VTK errors into a SpectralWatermarkError."""
+    messages = []
+
+    def collect(caller, event, call_data=None):
+        messages.append(str(call_data) if call_data is not None else event)
+
+    collect.CallDataType = _VTK_STRING
+    observers = [algorithm.AddObserver(vtkCommand.ErrorEvent, collect),
+                 algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, collect)]
+    try:
+        algorithm.Update()
+    finally:
+        algorithm.RemoveObserver(observers[0])
+        algorithm.GetExecutive().RemoveObserver(observers[1])
+    if messages:
+        raise SpectralWatermarkError("%s failed: %s" % (algorithm.GetClassName(),
+                                                         messages[0].strip()))
+    return algorithm
+
+
+def _field(data, name):
+    array = data.GetFieldData().GetAbstractArray(name)
+    if array is None:
+        return None
+    if array.IsA("vtkStringArray"):
+        return array.GetValue(0)
+    return array.GetTuple1(0)
+
+
+def read_mesh(path):
+    """Read a .ply, .obj, .stl, .off, .vtp or .vtk mesh."""
+    reader = vtkMeshFileReader()
+    reader.SetFileName(str(path))
+    _run(reader)
+    return reader.GetOutput()
+
+
+def write_mesh(mesh, path, overwrite=False):
+    """Write a mesh by extension; an existing file is replaced only with `overwrite`."""
+    writer = vtkMeshFileWriter()
+    writer.SetFileName(str(path))
+    writer.SetOverwrite(bool(overwrite))
+    writer.SetInputData(mesh)
+    _run(writer)
+
+
+def embed(mesh, key, message, patch_size=1000, max_patches=0, chip_rate=3, strength=0.001,
+          band_start=1, threads=0):
+    """Watermark `mesh`; returns (watermarked, reference). Keep the reference and the key."""
+    patches = vtkWatermarkPatchFilter()
+    patches.SetInputData(mesh)
+    patches.SetPatchSize(patch_size)
+    patches.SetMaximumNumberOfPatches(max_patches)
+    filt = vtkSpectralWatermarkEmbed()
+    filt.SetInputConnection(patches.GetOutputPort())
+    filt.SetKey(key)
+    filt.SetMessage(message)
+    filt.SetChipRate(chip_rate)
+    filt.SetStrength(strength)
+    filt.SetBandStart(band_start)
+    filt.SetNumberOfThreads(threads)
+    _run(filt)
+    return filt.GetOutput(0), filt.GetOutput(1)
+
+
+def extract(reference, suspect, key, expected=None, align=True, resample=True, threads=0):
+    """Read the watermark of `suspect` against `reference`.
+
+    The suspect is first aligned to the reference and resampled onto its connectivity, as
+    `spectral-watermark extract` does; pass align=False or resample=False when it is known to be
+    in place or to share the reference's cells. Returns a dictionary with message, detected,
+    score, false_alarm_probability and, when `expected` is given, bit_errors.
+    """
+    current = suspect
+    keep = []  # the filters own the intermediate outputs
+    if align:
+        aligner = vtkMeshAlignPowell()
+        aligner.SetSuspectData(current)
+        aligner.SetReferenceData(reference)
+        aligner.SetNumberOfThreads(threads)
+        _run(aligner)
+        keep.append(aligner)
+        current = aligner.GetOutput()
+    if resample and not vtkConnectivityResample.HasSameCells(reference, current):
+        resampler = vtkConnectivityResample()
+        resampler.SetReferenceData(reference)
+        resampler.SetSuspectData(current)
+        _run(resampler)
+        keep.append(resampler)
+        current = resampler.GetOutput()
+    filt = vtkSpectralWatermarkExtract()
+    filt.SetReferenceData(reference)
+    filt.SetSuspectData(current)
+    filt.SetKey(key)
+    if expected:
+        filt.SetExpectedMessage(expected)
+    filt.SetNumberOfThreads(threads)
+    _run(filt)
+    out = filt.GetOutput(0)
+    result = {
+        "message": _field(out, "Message"),
+        "detected": bool(_field(out, "Detected")),
+        "score": _field(out, "DetectionScore"),
+        "false_alarm_probability": _field(out, "FalseAlarmProbability"),
+    }
+    if expected:
+        result["bit_errors"] = int(_field(out, "BitErrors"))
+    return result
+
+
+_ATTACKS = {
+    "noise": vtkMeshAttack.NOISE,
+    "smooth": vtkMeshAttack.SMOOTHING,
+    "quantize": vtkMeshAttack.QUANTIZATION,
+    "similarity": vtkMeshAttack.SIMILARITY,
+    "simplify": vtkMeshAttack.SIMPLIFICATION,
+    "subdivide": vtkMeshAttack.SUBDIVISION,
+    "crop": vtkMeshAttack.CROP,
+    "sinc": vtkMeshAttack.WINDOWED_SINC_SMOOTHING,
+    "remesh": vtkMeshAttack.IMPLICIT_REMESHING,
+}
+
+_PARAMETERS = {
+    "seed": "SetSeed", "amplitude": "SetAmplitude", "iterations": "SetIterations",
+    "lambda_": "SetLambda", "bits": "SetQuantizationBits", "min_scale": "SetMinimumScale",
+    "max_scale": "SetMaximumScale", "translation": "SetTranslationFraction",
+    "ratio": "SetTargetReduction", "fraction": "SetCropFraction", "passband": "SetPassBand",
+    "vertex_ratio": "SetRemeshVertexRatio",
+}
+
+
+def attack(mesh, kind, **parameters):
+    """Apply one attack of vtkMeshAttack by the CLI's name (noise, smooth, quantize,
+    similarity, simplify, subdivide, crop, sinc, remesh) with its parameters, for example
+    ``attack(mesh, "simplify", ratio=0.5)``; also gaussian=True and scheme="midpoint",
+    "loop" or "butterfly"."""
+    if kind not in _ATTACKS:
+        raise ValueError("unknown attack %r; one of %s" % (kind, ", ".join(sorted(_ATTACKS))))
+    filt = vtkMeshAttack()
+    filt.SetInputData(mesh)
+    filt.SetAttackType(_ATTACKS[kind])
+    if kind == "sinc":
+        filt.SetIterations(20)
+    for name, value in parameters.items():
+        if name == "gaussian":
+            filt.SetNoiseDistribution(vtkMeshAttack.GAUSSIAN if value else vtkMeshAttack.UNIFORM)
+        elif name == "scheme":
+            schemes = {"midpoint": vtkMeshAttack.LINEAR, "loop": vtkMeshAttack.LOOP,
+                       "butterfly": vtkMeshAttack.BUTTERFLY}
+            if value not in schemes:
+                raise ValueError("scheme is midpoint, loop or butterfly, not %r" % (value,))
+            filt.SetSubdivisionScheme(schemes[value])
+        elif name in _PARAMETERS:
+            getattr(filt, _PARAMETERS[name])(value)
+        else:
+            raise ValueError("unknown attack parameter %r" % (name,))
+    _run(filt)
+    return filt.GetOutput()
+
+
+def distortion(reference, distorted, msdm2=True, threads=0):
+    """MRMS and Hausdorff (relative to the reference's bounding-box diagonal), vertex SNR in dB
+    (None unless both meshes have the same cells) and MSDM2 (None unless `msdm2`)."""
+    filt = vtkMeshDistortion()
+    filt.SetReferenceData(reference)
+    filt.SetDistortedData(distorted)
+    filt.SetComputeMSDM2(bool(msdm2))
+    filt.SetNumberOfThreads(threads)
+    _run(filt)
+    out = filt.GetOutput()
+    return {
+        "mrms": _field(out, "MRMS"),
+        "hausdorff": _field(out, "Hausdorff"),
+        "mrms_absolute": _field(out, "MRMSAbsolute"),
+        "hausdorff_absolute": _field(out, "HausdorffAbsolute"),
+        "vertex_snr_db": _field(out, "VertexSNR"),
+        "msdm2": _field(out, "MSDM2"),
+    }
