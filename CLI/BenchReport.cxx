@@ -270,7 +270,7 @@ void writeReport(const Settings& settings, const std::vector<PaperCase>& paper,
   md << "- Extraction is blind to the attack: every suspect is aligned (vtkMeshAlignPowell), "
         "resampled onto the reference when its cells differ (vtkConnectivityResample), then "
         "read (vtkSpectralWatermarkExtract), as `spectral-watermark extract` does. A pipeline "
-        "error counts as 32 lost bits.\n";
+        "error counts as 32 of the 64 bits lost, the chance level.\n";
   md << "- Geometric protocol: the strength is set so that MRMS is 0.019% of the bounding-box "
         "diagonal (the protocol's bound is 0.02%). Perceptual protocol: MSDM2 = 0.2.\n\n";
 

@@ -165,6 +165,34 @@ double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup)
   return total;
 }
 
+double signedVolume(const std::vector<Point3>& points, const TriangleSoup& soup)
+{
+  // Tetrahedra from the centroid rather than the origin, for precision far from the origin.
+  Point3 centre{ 0.0, 0.0, 0.0 };
+  for (const Point3& p : points)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      centre[a] += p[a] / static_cast<double>(points.size());
+    }
+  }
+  double total = 0.0;
+  for (const auto& t : soup.triangles)
+  {
+    Point3 u, v, w;
+    for (int a = 0; a < 3; ++a)
+    {
+      u[a] = points[t[0]][a] - centre[a];
+      v[a] = points[t[1]][a] - centre[a];
+      w[a] = points[t[2]][a] - centre[a];
+    }
+    total += (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+               u[2] * (v[0] * w[1] - v[1] * w[0])) /
+      6.0;
+  }
+  return total;
+}
+
 Index countBoundaryEdges(const PolygonList& polygons)
 {
   std::vector<std::pair<Index, Index>> edges;

@@ -36,6 +36,9 @@ TriangleSoup triangulate(const PolygonList& polygons);
 double triangleArea(const std::vector<Point3>& points, const std::array<Index, 3>& t);
 /// The total area of the triangles.
 double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup);
+/// The volume enclosed by the triangles, positive when they face outwards (for an open mesh,
+/// that of the cone from its centroid).
+double signedVolume(const std::vector<Point3>& points, const TriangleSoup& soup);
 /// Edges that belong to exactly one polygon: zero for a closed mesh.
 Index countBoundaryEdges(const PolygonList& polygons);
 /// Unit normal (zero for a degenerate triangle).

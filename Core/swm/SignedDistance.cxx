@@ -148,6 +148,9 @@ DistanceGrid signedDistanceGrid(const SurfaceMesh& mesh, double spacing, int pad
 
   const TriangleBVH tree(mesh.points, mesh.polygons);
   const Pseudonormals normals = pseudonormals(mesh.points, soup);
+  // Many scanned meshes (the Cyberware horse among them) face inwards; their pseudonormals
+  // would sign the band inside out against the far samples and add offset surfaces.
+  const double facing = signedVolume(mesh.points, soup) < 0.0 ? -1.0 : 1.0;
   grid.values.assign(static_cast<size_t>(count), 0.0f);
   Execution quiet = execution;
   quiet.progress = nullptr;
@@ -193,8 +196,9 @@ DistanceGrid signedDistanceGrid(const SurfaceMesh& mesh, double spacing, int pad
               normal = found->second;
             }
           }
-          const double side = (p[0] - closest.point[0]) * normal[0] +
-            (p[1] - closest.point[1]) * normal[1] + (p[2] - closest.point[2]) * normal[2];
+          const double side = facing *
+            ((p[0] - closest.point[0]) * normal[0] + (p[1] - closest.point[1]) * normal[1] +
+              (p[2] - closest.point[2]) * normal[2]);
           grid.values[at] = static_cast<float>(side < 0.0 ? -distance : distance);
         }
       }

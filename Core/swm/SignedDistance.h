@@ -27,9 +27,9 @@ struct DistanceGrid
  *
  * Exact distances, from the closest point, are computed in a band of 1.5 samples around the
  * triangles; their sign comes from the angle-weighted pseudonormal of the closest feature
- * (Baerentzen and Aanaes 2005), which is exact for closed, consistently oriented meshes. Beyond
- * the band only the sign matters: samples connected to the grid's border are outside, the rest
- * inside.
+ * (Baerentzen and Aanaes 2005), which is exact for closed, consistently oriented meshes, whichever
+ * way they face (a negative signed volume flips them). Beyond the band only the sign matters:
+ * samples connected to the grid's border are outside, the rest inside.
  *
  * Written here because vtkImplicitPolyDataDistance, evaluated by vtkSampleFunction, takes about
  * 540 s on the 2.3 million samples the 48,485-vertex horse needs, against seconds here.

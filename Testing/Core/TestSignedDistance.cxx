@@ -1,9 +1,12 @@
 #include "swm/SignedDistance.h"
 
+#include "swm/Geometry.h"
+
 #include "swmTestMeshes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using swm::Index;
@@ -46,6 +49,27 @@ TEST(SignedDistance, SphereIsNegativeInsideAndExactNearTheSurface)
   EXPECT_LT(worst, 0.002 + 1e-6);
   EXPECT_GT(inside, 1000);
   EXPECT_GT(outside, 1000);
+}
+
+TEST(SignedDistance, InwardFacingMeshesGiveTheSameGrid)
+{
+  const swm::SurfaceMesh sphere = swm::testing::icosphere(3);
+  swm::SurfaceMesh inward = sphere;
+  for (swm::Index p = 0; p < inward.polygons.size(); ++p)
+  {
+    std::reverse(inward.polygons.connectivity.begin() + inward.polygons.offsets[p],
+      inward.polygons.connectivity.begin() + inward.polygons.offsets[p + 1]);
+  }
+  EXPECT_LT(swm::signedVolume(inward.points, swm::triangulate(inward.polygons)), 0.0);
+  const swm::DistanceGrid a = swm::signedDistanceGrid(sphere, 0.1);
+  const swm::DistanceGrid b = swm::signedDistanceGrid(inward, 0.1);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  for (size_t i = 0; i < a.values.size(); ++i)
+  {
+    ASSERT_NEAR(a.values[i], b.values[i], 1e-6) << "sample " << i;
+  }
+  EXPECT_NEAR(swm::signedVolume(sphere.points, swm::triangulate(sphere.polygons)),
+    4.0 / 3.0 * std::acos(-1.0), 0.05);
 }
 
 TEST(SignedDistance, OpenMeshesAreSignedBySide)

@@ -11,6 +11,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkReverseSense.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 
@@ -239,6 +240,23 @@ TEST(MeshAttack, ImplicitRemeshingKeepsTheShapeAndTheVertexCount)
     EXPECT_LT(d.hausdorff, 0.02 / ratio) << "ratio " << ratio;
     EXPECT_NEAR(area(remeshed) / area(bunny), 1.0, 0.05 / ratio) << "ratio " << ratio;
   }
+}
+
+TEST(MeshAttack, ImplicitRemeshingOfAnInwardFacingMesh)
+{
+  // Faces turned inwards, as in the Cyberware horse: the same surface comes back, not offset
+  // copies of it.
+  vtkSmartPointer<vtkPolyData> bunny =
+    swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
+  auto reverse = vtkSmartPointer<vtkReverseSense>::New();
+  reverse->SetInputData(bunny);
+  reverse->ReverseCellsOn();
+  reverse->Update();
+  vtkPolyData* inward = reverse->GetOutput();
+  const auto outwardResult = run(bunny, vtkMeshAttack::IMPLICIT_REMESHING);
+  const auto inwardResult = run(inward, vtkMeshAttack::IMPLICIT_REMESHING);
+  EXPECT_EQ(inwardResult->GetNumberOfPoints(), outwardResult->GetNumberOfPoints());
+  EXPECT_LT(swmtest::surfaceDistances(bunny, inwardResult).mrms, 0.0025);
 }
 
 TEST(MeshAttack, ImplicitRemeshingOfAnOpenMeshAddsNoSheets)
