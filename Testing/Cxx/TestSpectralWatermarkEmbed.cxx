@@ -144,22 +144,33 @@ TEST(SpectralWatermarkEmbed, PublishedMeshLeaksNothing)
     ASSERT_EQ(result.reference->GetPoint(i)[0], bunny->GetPoint(i)[0]);
   }
 
-  // Neither file holds the key or the message.
+  // No file holds the key or the message; the published mesh, in every format we write, holds
+  // no patch, centre or parameter either.
   const std::filesystem::path folder = std::filesystem::path(testing::TempDir()) / "swm-leak";
   std::filesystem::create_directories(folder);
-  for (const auto& [mesh, name] :
-    { std::pair<vtkPolyData*, std::string>{ result.watermarked, "w.vtp" },
-      { result.reference, "r.vtp" } })
+  const auto bytesOf = [&](vtkPolyData* mesh, const std::string& name)
   {
     auto writer = vtkSmartPointer<vtkMeshFileWriter>::New();
     writer->SetFileName((folder / name).c_str());
+    writer->SetOverwrite(true);
     writer->SetInputData(mesh);
     writer->Write();
     std::ifstream file(folder / name, std::ios::binary);
-    const std::string bytes(
-      (std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    EXPECT_EQ(bytes.find(key), std::string::npos) << name;
-    EXPECT_EQ(bytes.find("feedface"), std::string::npos) << name;
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  };
+  const std::string reference = bytesOf(result.reference, "r.vtp");
+  EXPECT_EQ(reference.find(key), std::string::npos);
+  EXPECT_EQ(reference.find("feedface"), std::string::npos);
+  for (const char* extension : { "vtp", "vtk", "ply", "obj", "stl", "off" })
+  {
+    const std::string name = std::string("w.") + extension;
+    const std::string bytes = bytesOf(result.watermarked, name);
+    ASSERT_GT(bytes.size(), 1000u) << name;
+    for (const char* secret : { key, "feedface", "FEEDFACE", "PatchId", "PatchCenter", "PatchSizes",
+           "Watermark", "Strength", "ChipRate" })
+    {
+      EXPECT_EQ(bytes.find(secret), std::string::npos) << name << " holds " << secret;
+    }
   }
 }
 

@@ -145,28 +145,44 @@ TEST(SpectralWatermarkExtract, WrongKeysAndTheOriginalAreNotDetected)
   EXPECT_FALSE(swmtest::extract(b.reference, b.watermarked, "not the key").detected);
   EXPECT_FALSE(swmtest::extract(b.reference, b.patched, "bunny key").detected);
 
-  // 200 random wrong keys through one filter: the eigen-solves are reused, and the score,
-  // whose mean is exactly 1 under the null hypothesis, averages near 1.
-  auto filter = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
-  filter->SetReferenceData(b.reference);
-  filter->SetSuspectData(b.watermarked);
-  swmtest::MessageCatcher catcher(filter);
-  const int keys = 200;
-  int detections = 0;
-  double meanScore = 0.0;
-  for (int k = 0; k < keys; ++k)
+  // 1,000 random wrong keys on the watermarked mesh, and 1,000 keys on an unwatermarked one (the
+  // original with noise, so that it differs from the reference), through one filter each (the
+  // eigen-solves are reused). Under the null hypothesis the score has mean exactly 1, and the
+  // stated false-alarm probability P bounds the rate: at most a share alpha of the trials may
+  // have P <= alpha, up to three binomial standard deviations.
+  const int keys = 1000;
+  const vtkSmartPointer<vtkPolyData> unwatermarked = attack(b.patched, vtkMeshAttack::NOISE, 0.002);
+  for (vtkPolyData* suspect : { b.watermarked.Get(), unwatermarked.Get() })
   {
-    filter->SetKey(("random wrong key #" + std::to_string(k * 7919)).c_str());
-    filter->Update();
-    const Extracted found = swmtest::readExtraction(filter, catcher);
-    ASSERT_EQ(found.errors, "");
-    detections += found.detected ? 1 : 0;
-    meanScore += found.score / keys;
+    auto filter = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
+    filter->SetReferenceData(b.reference);
+    filter->SetSuspectData(suspect);
+    swmtest::MessageCatcher catcher(filter);
+    int detections = 0;
+    int belowPercent = 0;
+    int belowTenth = 0;
+    double meanScore = 0.0;
+    for (int k = 0; k < keys; ++k)
+    {
+      filter->SetKey(("random wrong key #" + std::to_string(k * 7919)).c_str());
+      filter->Update();
+      const Extracted found = swmtest::readExtraction(filter, catcher);
+      ASSERT_EQ(found.errors, "");
+      detections += found.detected ? 1 : 0;
+      belowPercent += found.log10FalseAlarm <= -2.0 ? 1 : 0;
+      belowTenth += found.log10FalseAlarm <= -1.0 ? 1 : 0;
+      meanScore += found.score / keys;
+    }
+    const char* what = suspect == b.watermarked.Get() ? "watermarked" : "unwatermarked";
+    std::cout << keys << " wrong keys on the " << what << " mesh: " << detections
+              << " detections at 1e-6, " << belowPercent << " with P <= 0.01, " << belowTenth
+              << " with P <= 0.1, mean score " << meanScore << "\n";
+    EXPECT_EQ(detections, 0) << what;
+    EXPECT_LE(belowPercent, 0.01 * keys + 3.0 * std::sqrt(0.01 * 0.99 * keys)) << what;
+    EXPECT_LE(belowTenth, 0.1 * keys + 3.0 * std::sqrt(0.1 * 0.9 * keys)) << what;
+    // Var(score) <= 2 / 64 per key; four standard errors of the mean.
+    EXPECT_NEAR(meanScore, 1.0, 4.0 * std::sqrt(2.0 / 64.0 / keys)) << what;
   }
-  std::cout << "200 wrong keys: " << detections << " detections, mean score " << meanScore << "\n";
-  EXPECT_EQ(detections, 0);
-  // Var(score) <= 2 / 64 per key; four standard errors of the mean of 200.
-  EXPECT_NEAR(meanScore, 1.0, 4.0 * std::sqrt(2.0 / 64.0 / keys));
 }
 
 TEST(SpectralWatermarkExtract, BadInputsAreClearErrors)
