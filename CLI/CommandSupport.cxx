@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <iostream>
 #include <iterator>
 #include <unistd.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -74,9 +76,32 @@ bool sameFile(const fs::path& a, const fs::path& b)
 
 } // namespace
 
+namespace
+{
+
+/// The algorithm and everything upstream of it, each once.
+void collectPipeline(vtkAlgorithm* algorithm, std::vector<vtkAlgorithm*>& pipeline)
+{
+  if (!algorithm || std::find(pipeline.begin(), pipeline.end(), algorithm) != pipeline.end())
+  {
+    return;
+  }
+  pipeline.push_back(algorithm);
+  for (int port = 0; port < algorithm->GetNumberOfInputPorts(); ++port)
+  {
+    for (int i = 0; i < algorithm->GetNumberOfInputConnections(port); ++i)
+    {
+      collectPipeline(algorithm->GetInputAlgorithm(port, i), pipeline);
+    }
+  }
+}
+
+} // namespace
+
 void update(vtkAlgorithm* algorithm)
 {
-  // The algorithm's messages say what is wrong; its executive only adds that it failed.
+  // The algorithms' messages say what is wrong; their executives only add that they failed.
+  // Every stage upstream is watched: a failure there leaves this one with nothing to run on.
   std::string errors;
   std::string pipelineErrors;
   auto errorObserver = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -87,15 +112,22 @@ void update(vtkAlgorithm* algorithm)
   pipelineObserver->SetClientData(&pipelineErrors);
   auto warningObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   warningObserver->SetCallback(onWarning);
-  const unsigned long errorTag = algorithm->AddObserver(vtkCommand::ErrorEvent, errorObserver);
-  const unsigned long warningTag =
-    algorithm->AddObserver(vtkCommand::WarningEvent, warningObserver);
-  const unsigned long executiveTag =
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineObserver);
+  std::vector<vtkAlgorithm*> pipeline;
+  collectPipeline(algorithm, pipeline);
+  std::vector<std::array<unsigned long, 3>> tags;
+  for (vtkAlgorithm* stage : pipeline)
+  {
+    tags.push_back({ stage->AddObserver(vtkCommand::ErrorEvent, errorObserver),
+      stage->AddObserver(vtkCommand::WarningEvent, warningObserver),
+      stage->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineObserver) });
+  }
   algorithm->Update();
-  algorithm->RemoveObserver(errorTag);
-  algorithm->RemoveObserver(warningTag);
-  algorithm->GetExecutive()->RemoveObserver(executiveTag);
+  for (size_t i = 0; i < pipeline.size(); ++i)
+  {
+    pipeline[i]->RemoveObserver(tags[i][0]);
+    pipeline[i]->RemoveObserver(tags[i][1]);
+    pipeline[i]->GetExecutive()->RemoveObserver(tags[i][2]);
+  }
   if (!errors.empty() || !pipelineErrors.empty())
   {
     throw CommandError(

@@ -15,8 +15,8 @@ set(classes
 
 vtk_module_add_module(SpectralWatermark::Filters
   CLASSES         ${classes}
-  SOURCES         swmReference.cxx swmVTKBridge.cxx
-  PRIVATE_HEADERS swmReference.h swmVTKBridge.h)
+  SOURCES         swmPLYCheck.cxx swmReference.cxx swmVTKBridge.cxx
+  PRIVATE_HEADERS swmPLYCheck.h swmReference.h swmVTKBridge.h)
 
 # The core is compiled into this library; its static archive is a build-time detail only.
 vtk_module_link(SpectralWatermark::Filters

@@ -134,11 +134,24 @@ int vtkMeshAttack::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Cannot attack an empty mesh.");
     return 0;
   }
+  // Every attack is defined on surfaces: points, lines or strips alone are refused.
+  const std::string noPolygons = swm::bridge::describeMissingPolygons(input);
+  if (!noPolygons.empty())
+  {
+    vtkErrorMacro("Cannot attack the mesh: " << noPolygons << ".");
+    return 0;
+  }
   std::vector<swm::Point3> points;
   std::string error;
   if (!swm::bridge::getFinitePoints(input, points, error))
   {
     vtkErrorMacro("Cannot attack the mesh: " << error << ".");
+    return 0;
+  }
+  if (!(swm::surfaceArea(points, swm::triangulate(swm::bridge::getPolygons(input))) > 0.0))
+  {
+    vtkErrorMacro("Cannot attack the mesh: its polygons have no area (its points coincide or "
+                  "lie on a line).");
     return 0;
   }
 

@@ -1,11 +1,14 @@
 #include "vtkMeshFileReader.h"
 
+#include "swmPLYCheck.h"
 #include "swmVTKBridge.h"
 #include "vtkOBJMeshReader.h"
 #include "vtkOFFReader.h"
 #include "vtkRobustXMLPolyDataReader.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
@@ -19,6 +22,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkMeshFileReader);
 
@@ -71,6 +75,39 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& extension, const char
     return reader;
   }
   return nullptr;
+}
+
+/// The first cell, in any of the four cell arrays, that names a point the mesh does not have;
+/// empty when there is none. Some readers pass such indices through from the file.
+std::string describeBadCellIndex(vtkPolyData* mesh)
+{
+  const vtkIdType points = mesh->GetNumberOfPoints();
+  const std::pair<vtkCellArray*, const char*> arrays[] = { { mesh->GetVerts(), "vertex" },
+    { mesh->GetLines(), "line" }, { mesh->GetPolys(), "polygon" }, { mesh->GetStrips(), "strip" } };
+  for (const auto& [cells, kind] : arrays)
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= points)
+        {
+          return std::string(kind) + " " + std::to_string(it->GetCurrentCellId()) +
+            " refers to point " + std::to_string(ids[k]) + ", but there are " +
+            std::to_string(points) + " points";
+        }
+      }
+    }
+  }
+  return {};
 }
 
 } // namespace
@@ -129,6 +166,16 @@ int vtkMeshFileReader::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
 
+  if (extension == ".ply")
+  {
+    std::string problem;
+    if (!swm::bridge::checkPLYFile(this->FileName, problem))
+    {
+      vtkErrorMacro("Cannot read " << this->FileName << ": " << problem << ".");
+      return 0;
+    }
+  }
+
   // The reader's own messages say what is wrong; its executive only adds that it failed.
   std::string errors;
   std::string pipelineErrors;
@@ -151,6 +198,12 @@ int vtkMeshFileReader::RequestData(vtkInformation* vtkNotUsed(request),
   if (mesh->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("Cannot read " << this->FileName << ": the file holds no points.");
+    return 0;
+  }
+  const std::string badIndex = describeBadCellIndex(mesh);
+  if (!badIndex.empty())
+  {
+    vtkErrorMacro("Cannot read " << this->FileName << ": " << badIndex << ".");
     return 0;
   }
   output->ShallowCopy(mesh);

@@ -9,7 +9,13 @@
  * appended-data section, and a deferred token makes them fail on `.vtp` files with appended or
  * compressed data, as VTK's own writer makes by default ("junk after document element").
  * VTK fixed it by turning deferral off on its parser (VTK issue 19258); this reader does the
- * same on the parser it creates, and is otherwise vtkXMLPolyDataReader.
+ * same on the parser it creates.
+ *
+ * It also refuses files whose header claims more than the file can hold, before VTK allocates
+ * for it: a piece's point or cell count beyond what its bytes could encode (a thousand values
+ * per byte when compressed, the most zlib can expand), or a compressed array whose block count
+ * exceeds the bytes left. VTK's reader trusts both, and a few corrupted bytes would otherwise
+ * make it allocate gigabytes.
  *
  * @sa vtkMeshFileReader
  */
@@ -19,6 +25,8 @@
 
 #include "SpectralWatermarkFiltersModule.h" // For export macro
 #include "vtkXMLPolyDataReader.h"
+
+#include <string> // For SourceBytes
 
 class SPECTRALWATERMARKFILTERS_EXPORT vtkRobustXMLPolyDataReader : public vtkXMLPolyDataReader
 {
@@ -32,6 +40,14 @@ protected:
   ~vtkRobustXMLPolyDataReader() override = default;
 
   void CreateXMLParser() override;
+  int ReadPiece(vtkXMLDataElement* ePiece) override;
+  /// Whether the piece's counts and compressed headers fit in the file; 0 with an error if not.
+  int CheckPiece(vtkXMLDataElement* ePiece);
+
+  /// The bytes of the file or of the input string.
+  const std::string& Source();
+  std::string SourceBytes;
+  bool SourceLoaded = false;
 
 private:
   vtkRobustXMLPolyDataReader(const vtkRobustXMLPolyDataReader&) = delete;

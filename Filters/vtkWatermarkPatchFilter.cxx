@@ -2,6 +2,7 @@
 
 #include "swmVTKBridge.h"
 
+#include "swm/Geometry.h"
 #include "swm/MeshGraph.h"
 #include "swm/PatchLayout.h"
 
@@ -42,12 +43,20 @@ int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Cannot make patches: " << error << ".");
     return 0;
   }
+  const swm::PolygonList polygons = swm::bridge::getPolygons(input);
+  // Patches of a mesh with no area would be graph patches of a point or a line: its spectrum
+  // exists, but there is no shape to watermark.
+  if (!(swm::surfaceArea(points, swm::triangulate(polygons)) > 0.0))
+  {
+    vtkErrorMacro("Cannot make patches: the mesh's polygons have no area (its points coincide "
+                  "or lie on a line).");
+    return 0;
+  }
 
   swm::PatchLayout layout;
   try
   {
-    const swm::MeshGraph graph =
-      swm::MeshGraph::fromPolygons(points, swm::bridge::getPolygons(input));
+    const swm::MeshGraph graph = swm::MeshGraph::fromPolygons(points, polygons);
     this->UpdateProgress(0.1);
     swm::PatchOptions options;
     options.patchSize = this->PatchSize;

@@ -273,6 +273,75 @@ class CommandLine(unittest.TestCase):
         bad = run("extract", attacked, "--reference", ref, "--key", "k", "--initial-transform", "1,2,3")
         self.assertNotEqual(bad.returncode, 0)
 
+    def hostile_inputs(self):
+        """Broken, degenerate and hostile mesh files, by name."""
+        tetra = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+        faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+        with open(BUNNY, "rb") as f:
+            bunny = f.read()
+        ply = os.path.join(DATA, "horse.ply")
+        with open(ply, "rb") as f:
+            horse = f.read()
+        files = {
+            "empty.off": b"",
+            "empty.ply": b"",
+            "empty.obj": b"",
+            "empty.vtp": b"",
+            "points_only.off": ("OFF\n4 0 0\n" + tetra).encode(),
+            "lines_only.vtk": b"# vtk DataFile Version 3.0\nlines\nASCII\nDATASET POLYDATA\n"
+                              b"POINTS 3 float\n0 0 0 1 0 0 0 1 0\nLINES 1 4\n3 0 1 2\n",
+            "strips_only.vtk": b"# vtk DataFile Version 3.0\nstrips\nASCII\nDATASET POLYDATA\n"
+                               b"POINTS 4 float\n0 0 0 1 0 0 0 1 0 1 1 0\n"
+                               b"TRIANGLE_STRIPS 1 5\n4 0 1 2 3\n",
+            "nan.off": ("OFF\n4 4 0\n0 0 0\n1 nan 0\n0 1 0\n0 0 1\n" + faces).encode(),
+            "inf.obj": b"v 0 0 0\nv 1 0 0\nv 0 inf 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n"
+                       b"f 2 3 4\n",
+            "one_point.off": ("OFF\n4 4 0\n" + "1 1 1\n" * 4 + faces).encode(),
+            "zero_area.off": ("OFF\n4 4 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n" + faces).encode(),
+            "bad_index.off": ("OFF\n4 1 0\n" + tetra + "3 0 1 7\n").encode(),
+            "not_a_mesh.ply": b"this is not a mesh at all\n" * 20,
+            "truncated.off": bunny[: len(bunny) // 2],
+            "truncated.ply": horse[: len(horse) // 2],
+            "directory.off": None,
+        }
+        paths = {}
+        for name, content in files.items():
+            path = self.path(name)
+            if content is None:
+                os.mkdir(path)
+            else:
+                with open(path, "wb") as f:
+                    f.write(content)
+            paths[name] = path
+        paths["missing.off"] = self.path("missing.off")
+        return paths
+
+    def test_hostile_inputs_fail_cleanly_in_every_subcommand(self):
+        out, ref = self.embedded()
+        inputs = self.hostile_inputs()
+        results = self.path("results")
+        os.mkdir(results)
+        commands = {
+            "patches": lambda mesh: ["patches", mesh, os.path.join(results, "p.vtp")],
+            "embed": lambda mesh: ["embed", mesh, os.path.join(results, "w.ply"), "--reference",
+                                   os.path.join(results, "r.vtp"), "--key", "k",
+                                   "--message", "0xf"],
+            "attack": lambda mesh: ["attack", mesh, os.path.join(results, "a.ply"),
+                                    "--type", "noise"],
+            "metrics": lambda mesh: ["metrics", BUNNY, mesh],
+            "extract": lambda mesh: ["extract", mesh, "--reference", ref, "--key", "k"],
+            "extract reference": lambda mesh: ["extract", out, "--reference", mesh, "--key", "k"],
+        }
+        for name, path in sorted(inputs.items()):
+            for command, arguments in commands.items():
+                result = run(*arguments(path))
+                where = "%s on %s" % (command, name)
+                # 1 is our error, 105 CLI11's parse error (a missing or unreadable file).
+                self.assertIn(result.returncode, (1, 105), where + ": " + result.stderr)
+                self.assertTrue(result.stderr.strip(), where + " gave no message")
+                self.assertNotIn("Segmentation", result.stderr, where)
+                self.assertEqual(os.listdir(results), [], where + " left a file")
+
     def test_demo_runs_on_the_bundled_bunny(self):
         result = run("demo", "--out", self.folder)
         self.assertEqual(result.returncode, 0, result.stderr)

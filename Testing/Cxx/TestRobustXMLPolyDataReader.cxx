@@ -2,6 +2,7 @@
 
 #include "swmTestSupport.h"
 
+#include "vtkBase64Utilities.h"
 #include "vtkDoubleArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -11,6 +12,9 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 namespace fs = std::filesystem;
 
@@ -130,4 +134,67 @@ TEST(RobustXMLReader, PlainReaderStillFailsHere)
     GTEST_SKIP() << "this VTK and Expat read appended data without help";
   }
   EXPECT_LT(reader->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+}
+
+namespace
+{
+
+/// Reads `bytes` as a .vtp; returns the reader's errors.
+std::string readErrors(const std::string& bytes, vtkIdType* points = nullptr)
+{
+  auto reader = vtkSmartPointer<vtkRobustXMLPolyDataReader>::New();
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(bytes);
+  swmtest::MessageCatcher catcher(reader);
+  reader->Update();
+  if (points)
+  {
+    *points = reader->GetOutput()->GetNumberOfPoints();
+  }
+  return catcher.errors();
+}
+
+std::string readFile(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+TEST(RobustXMLReader, RefusesHeadersThatClaimMoreThanTheFileHolds)
+{
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->Update();
+  const std::string original =
+    readFile(writeAs(sphere->GetOutput(), Layout::DefaultAppendedCompressed));
+  vtkIdType points = 0;
+  ASSERT_EQ(readErrors(original, &points), "");
+  EXPECT_EQ(points, sphere->GetOutput()->GetNumberOfPoints());
+
+  // A point count no file of this size could hold.
+  std::string bytes = original;
+  const std::string count = "NumberOfPoints=\"" + std::to_string(points) + "\"";
+  ASSERT_NE(bytes.find(count), std::string::npos);
+  bytes.replace(bytes.find(count), count.size(), "NumberOfPoints=\"900000000000\"");
+  EXPECT_NE(readErrors(bytes).find("corrupt"), std::string::npos);
+
+  // The first compressed array's block count (VTK's writer encodes appended data in base64,
+  // with 32-bit headers), set to four billion: VTK would allocate 16 GB for its block sizes.
+  bytes = original;
+  ASSERT_NE(bytes.find("<AppendedData encoding=\"base64\">"), std::string::npos);
+  const size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
+  unsigned char header[9];
+  ASSERT_EQ(vtkBase64Utilities::DecodeSafely(
+              reinterpret_cast<const unsigned char*>(bytes.data() + data), 12, header, 9),
+    9u);
+  for (int b = 0; b < 4; ++b)
+  {
+    header[b] = 0xF0;
+  }
+  unsigned char encoded[13];
+  ASSERT_EQ(vtkBase64Utilities::Encode(header, 9, encoded), 12u);
+  bytes.replace(data, 12, reinterpret_cast<const char*>(encoded), 12);
+  const std::string errors = readErrors(bytes);
+  EXPECT_NE(errors.find("blocks"), std::string::npos) << errors;
 }

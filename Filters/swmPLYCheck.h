@@ -1,0 +1,24 @@
+#ifndef swmPLYCheck_h
+#define swmPLYCheck_h
+
+// A structural check of PLY files before vtkPLYReader sees them. Private to the module.
+
+#include <string>
+
+namespace swm
+{
+namespace bridge
+{
+
+/**
+ * Whether the PLY file's body holds every element its header announces. Written here because
+ * vtkPLYReader of the VTK we build against frees memory twice and aborts the process on a
+ * truncated binary file; it is a single pass over the bytes, without building the mesh.
+ * Returns false with `error` set on a malformed header or a short body.
+ */
+bool checkPLYFile(const std::string& path, std::string& error);
+
+} // namespace bridge
+} // namespace swm
+
+#endif
