@@ -51,3 +51,31 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
       "${PROJECT_SOURCE_DIR}/Wrapping/ParaView/extract_pipeline.py" "${SWM_DATA_DIR}")
   set_tests_properties(paraview.example-extract-pipeline PROPERTIES LABELS "paraview;examples")
 endif ()
+
+# The examples of examples/, as users run them: plain Python, pvpython, and the ParaView
+# pipeline with its picture of the residual, compared with the baseline image.
+add_test(NAME examples.python
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/examples/embed_and_extract.py"
+    "${SWM_DATA_DIR}/bunny_libigl_3485v.off")
+set_tests_properties(examples.python PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
+  LABELS "python;examples")
+if (SWM_BUILD_PARAVIEW_PLUGIN)
+  add_test(NAME examples.pvpython
+    COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/examples/embed_and_extract.py" "${SWM_DATA_DIR}/bunny_libigl_3485v.off")
+  set_tests_properties(examples.pvpython PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
+    LABELS "paraview;examples")
+  set(swm_residual_image "${CMAKE_CURRENT_BINARY_DIR}/paraview_pipeline_residual.png")
+  add_test(NAME examples.paraview-pipeline
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithXvfb.py"
+      --compare "${swm_residual_image}"
+        "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/paraview_pipeline_residual.png" 10
+      -- "${SWM_PVPYTHON}" "${PROJECT_SOURCE_DIR}/examples/paraview_pipeline.py"
+      --plugin "$<TARGET_FILE:SpectralWatermark>"
+      --mesh "${SWM_DATA_DIR}/bunny_libigl_3485v.off" --screenshot "${swm_residual_image}")
+  set_tests_properties(examples.paraview-pipeline PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
+    LABELS "paraview;examples;gui")
+endif ()

@@ -1,0 +1,73 @@
+"""Runs a command against a private Xvfb display (ParaView renders through GLX), then compares
+the image it wrote with a baseline, if asked.
+
+    RunWithXvfb.py [--compare IMAGE BASELINE THRESHOLD] -- COMMAND ...
+
+The display gets GLX and is not reset between clients, which Mesa's software GLX needs. The
+exit status is the command's, or 1 when the image differs from the baseline by more than
+THRESHOLD (vtkImageDifference's thresholded error, as VTK's regression tests use).
+"""
+
+import os
+import subprocess
+import sys
+import time
+
+
+def free_display():
+    for number in range(90, 200):
+        if not os.path.exists("/tmp/.X%d-lock" % number) and \
+                not os.path.exists("/tmp/.X11-unix/X%d" % number):
+            return number
+    sys.exit("no free X display number")
+
+
+def compare(image, baseline, threshold):
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    readers = []
+    for path in (image, baseline):
+        if not os.path.exists(path):
+            print("missing image", path)
+            return False
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    error = difference.GetThresholdedError()
+    print("image difference from %s: %g (threshold %g)" % (baseline, error, threshold))
+    return error <= threshold
+
+
+def main():
+    args = sys.argv[1:]
+    check = None
+    if args and args[0] == "--compare":
+        check = (args[1], args[2], float(args[3]))
+        args = args[4:]
+    if args and args[0] == "--":
+        args = args[1:]
+    number = free_display()
+    server = subprocess.Popen(["Xvfb", ":%d" % number, "-screen", "0", "1280x1024x24",
+                               "+extension", "GLX", "+render", "-noreset", "-nolisten", "tcp"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(100):
+            if os.path.exists("/tmp/.X11-unix/X%d" % number):
+                break
+            time.sleep(0.1)
+        environment = dict(os.environ, DISPLAY=":%d" % number)
+        status = subprocess.run(args, env=environment).returncode
+    finally:
+        server.terminate()
+        server.wait()
+    if status == 0 and check and not compare(*check):
+        status = 1
+    sys.exit(status)
+
+
+main()
