@@ -7,6 +7,7 @@
 #include "swm/TriangleBVH.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -121,7 +122,12 @@ int vtkConnectivityResample::RequestData(vtkInformation* vtkNotUsed(request),
   catch (const swm::Aborted&)
   {
     vtkWarningMacro("Resampling was aborted.");
-    return 0;
+    // An abort is the user's wish, not a failure: empty outputs, and no error.
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkDataObject::GetData(outputVector, port)->Initialize();
+    }
+    return 1;
   }
   catch (const swm::Error& e)
   {

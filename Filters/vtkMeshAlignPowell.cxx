@@ -8,6 +8,7 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -140,7 +141,12 @@ int vtkMeshAlignPowell::RequestData(vtkInformation* vtkNotUsed(request),
   catch (const swm::Aborted&)
   {
     vtkWarningMacro("Alignment was aborted.");
-    return 0;
+    // An abort is the user's wish, not a failure: empty outputs, and no error.
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkDataObject::GetData(outputVector, port)->Initialize();
+    }
+    return 1;
   }
   catch (const swm::Error& e)
   {

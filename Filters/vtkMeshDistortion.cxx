@@ -7,6 +7,7 @@
 #include "swm/MSDM2.h"
 #include "swm/SurfaceDistance.h"
 
+#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -144,7 +145,12 @@ int vtkMeshDistortion::RequestData(vtkInformation* vtkNotUsed(request),
   catch (const swm::Aborted&)
   {
     vtkWarningMacro("The measurement was aborted.");
-    return 0;
+    // An abort is the user's wish, not a failure: empty outputs, and no error.
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkDataObject::GetData(outputVector, port)->Initialize();
+    }
+    return 1;
   }
   catch (const swm::Error& e)
   {

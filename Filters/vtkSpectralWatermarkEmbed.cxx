@@ -7,6 +7,7 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -153,7 +154,12 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   catch (const swm::Aborted&)
   {
     vtkWarningMacro("Embedding was aborted.");
-    return 0;
+    // An abort is the user's wish, not a failure: empty outputs, and no error.
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkDataObject::GetData(outputVector, port)->Initialize();
+    }
+    return 1;
   }
   catch (const swm::Error& e)
   {

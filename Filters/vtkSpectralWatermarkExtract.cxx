@@ -7,6 +7,7 @@
 #include "swm/Extraction.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -278,7 +279,12 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
   {
     this->Cached->forgetResidual();
     vtkWarningMacro("Extraction was aborted.");
-    return 0;
+    // An abort is the user's wish, not a failure: empty outputs, and no error.
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkDataObject::GetData(outputVector, port)->Initialize();
+    }
+    return 1;
   }
   catch (const swm::Error& e)
   {

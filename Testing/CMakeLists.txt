@@ -35,6 +35,7 @@ add_executable(swmFilterTests
   Cxx/TestMeshDistortion.cxx
   Cxx/TestMeshFileIO.cxx
   Cxx/TestOFFReader.cxx
+  Cxx/TestProgressAndAbort.cxx
   Cxx/TestRobustXMLPolyDataReader.cxx
   Cxx/TestSpectralWatermarkEmbed.cxx
   Cxx/TestSpectralWatermarkExtract.cxx
