@@ -12,6 +12,7 @@
 #include "vtkVersionMacros.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace swm
 {
@@ -143,8 +144,10 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   }
   if (version != ReferenceFormatVersion)
   {
-    error = "the reference has format version " + std::to_string(static_cast<long long>(version)) +
-      ", and this build reads version " + std::to_string(ReferenceFormatVersion);
+    std::ostringstream text;
+    text << "the reference has format version " << version << ", and this build reads version "
+         << ReferenceFormatVersion;
+    error = text.str();
     return false;
   }
   double messageLength, chipRate, bandStart, bandLength, strength, alpha;
@@ -158,10 +161,11 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   }
   if (!wholeNumber(messageLength) || !wholeNumber(chipRate) || !wholeNumber(bandStart) ||
     messageLength < 1 || chipRate < 1 || bandStart < 1 || !(alpha > 0.0) || !(strength > 0.0) ||
-    bandLength != messageLength * chipRate)
+    bandLength != messageLength * chipRate ||
+    bandStart + bandLength > static_cast<double>(reference->GetNumberOfPoints()))
   {
     error = "the reference's watermark fields are inconsistent (message length, chip rate, band "
-            "and amplitude)";
+            "and amplitude, or a band larger than the mesh)";
     return false;
   }
   info.layout.messageLength = static_cast<Index>(messageLength);

@@ -4,6 +4,7 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <fstream>
@@ -115,67 +116,76 @@ bool decodeBase64(const std::string& text, size_t at, size_t bytes, std::string&
   return out.size() == bytes;
 }
 
-void collectDataArrays(vtkXMLDataElement* element, std::vector<vtkXMLDataElement*>& arrays)
+/// The element and all its descendants.
+void collectElements(vtkXMLDataElement* element, std::vector<vtkXMLDataElement*>& elements)
 {
+  elements.push_back(element);
   for (int i = 0; i < element->GetNumberOfNestedElements(); ++i)
   {
-    vtkXMLDataElement* nested = element->GetNestedElement(i);
-    if (std::strcmp(nested->GetName(), "DataArray") == 0)
-    {
-      arrays.push_back(nested);
-    }
-    collectDataArrays(nested, arrays);
+    collectElements(element->GetNestedElement(i), elements);
   }
 }
 
 } // namespace
 
 //------------------------------------------------------------------------------
-int vtkRobustXMLPolyDataReader::ReadPiece(vtkXMLDataElement* ePiece)
+int vtkRobustXMLPolyDataReader::ReadVTKFile(vtkXMLDataElement* eVTKFile)
 {
-  if (!this->Superclass::ReadPiece(ePiece))
-  {
-    return 0;
-  }
-  if (this->Piece == 0)
-  {
-    this->SourceLoaded = false; // a new read, perhaps of another file
-  }
-  const int checked = this->CheckPiece(ePiece);
-  if (this->Piece == this->NumberOfPieces - 1)
-  {
-    this->SourceBytes = std::string();
-    this->SourceLoaded = false;
-  }
-  return checked;
+  // Checked after the XML is parsed and before any array is read (field data included).
+  this->SourceLoaded = false; // a new read, perhaps of another file
+  const int checked = this->CheckSizes(eVTKFile);
+  this->SourceBytes = std::string();
+  this->SourceLoaded = false;
+  return checked ? this->Superclass::ReadVTKFile(eVTKFile) : 0;
 }
 
 //------------------------------------------------------------------------------
-int vtkRobustXMLPolyDataReader::CheckPiece(vtkXMLDataElement* ePiece)
+int vtkRobustXMLPolyDataReader::CheckSizes(vtkXMLDataElement* root)
 {
-  vtkXMLDataElement* root = this->XMLParser->GetRootElement();
-  const bool compressed = root && root->GetAttribute("compressor");
-  const double size = static_cast<double>(this->Source().size());
+  const std::string& source = this->Source();
+  const double size = static_cast<double>(source.size());
+  const bool compressed = root->GetAttribute("compressor") != nullptr;
   const double most = compressed ? 1032.0 * size : size;
-  const double counts[] = { static_cast<double>(this->NumberOfPoints[this->Piece]),
-    static_cast<double>(this->NumberOfVerts[this->Piece]),
-    static_cast<double>(this->NumberOfLines[this->Piece]),
-    static_cast<double>(this->NumberOfStrips[this->Piece]),
-    static_cast<double>(this->NumberOfPolys[this->Piece]) };
-  for (const double count : counts)
+
+  std::vector<vtkXMLDataElement*> elements;
+  collectElements(root, elements);
+  for (vtkXMLDataElement* element : elements)
   {
-    if (count < 0.0 || count > most)
+    // VTK dereferences the array it fails to create for an unknown type.
+    if (std::strcmp(element->GetName(), "DataArray") == 0 ||
+      std::strcmp(element->GetName(), "Array") == 0)
     {
-      vtkErrorMacro("The file is corrupt: piece " << this->Piece << " claims " << count
-                                                  << " points or cells in " << size << " bytes.");
-      return 0;
+      const char* type = element->GetAttribute("type");
+      static const char* const known[] = { "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32",
+        "Int64", "UInt64", "Float32", "Float64", "String", "Bit", "Char" };
+      if (!type ||
+        std::none_of(std::begin(known), std::end(known),
+          [type](const char* name) { return std::strcmp(type, name) == 0; }))
+      {
+        vtkErrorMacro("The file is corrupt: an array has "
+          << (type ? "the unknown type " : "no type") << (type ? type : "") << ".");
+        return 0;
+      }
+    }
+    for (const char* name : { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
+           "NumberOfPolys", "NumberOfCells", "NumberOfTuples", "NumberOfComponents" })
+    {
+      double count = 0.0;
+      if (element->GetScalarAttribute(name, count) && !(count >= 0.0 && count <= most))
+      {
+        vtkErrorMacro("The file is corrupt: " << element->GetName() << " claims " << name << "="
+                                              << count << " in " << size << " bytes.");
+        return 0;
+      }
     }
   }
   if (!compressed)
   {
     return 1;
   }
-  // Each compressed array starts with its block count; the block sizes that follow must fit.
+
+  // Each compressed array starts with its block count, block size and last block size; the
+  // block sizes that follow, and the blocks, must fit in what is left.
   const char* headerType = root->GetAttribute("header_type");
   const size_t word = headerType && std::strcmp(headerType, "UInt64") == 0 ? 8 : 4;
   const char* byteOrder = root->GetAttribute("byte_order");
@@ -183,51 +193,67 @@ int vtkRobustXMLPolyDataReader::CheckPiece(vtkXMLDataElement* ePiece)
   vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
   const char* encoding = appended ? appended->GetAttribute("encoding") : nullptr;
   const bool rawAppended = encoding && std::strcmp(encoding, "raw") == 0;
-  const std::string& source = this->Source();
-  std::vector<vtkXMLDataElement*> arrays;
-  collectDataArrays(ePiece, arrays);
-  for (vtkXMLDataElement* array : arrays)
+  for (vtkXMLDataElement* array : elements)
   {
     const char* format = array->GetAttribute("format");
-    vtkTypeInt64 offset = 0;
-    if (!format || std::strcmp(format, "appended") != 0 || !appended ||
-      !array->GetScalarAttribute("offset", offset))
+    if (std::strcmp(array->GetName(), "DataArray") != 0 || !format ||
+      std::strcmp(format, "ascii") == 0)
     {
-      continue; // inline arrays: their text bounds them, and VTK checks it
+      continue;
     }
-    const vtkTypeInt64 start = this->XMLParser->GetAppendedDataPosition() + offset;
-    if (offset < 0 || start < 0 || static_cast<double>(start) >= size)
+    vtkTypeInt64 start = -1;
+    bool raw = false;
+    if (std::strcmp(format, "appended") == 0)
     {
-      vtkErrorMacro("The file is corrupt: array "
-        << (array->GetAttribute("Name") ? array->GetAttribute("Name") : "")
-        << " starts beyond its end.");
-      return 0;
+      vtkTypeInt64 offset = -1;
+      if (!appended || !array->GetScalarAttribute("offset", offset) || offset < 0)
+      {
+        continue; // VTK reports these itself
+      }
+      start = this->XMLParser->GetAppendedDataPosition() + offset;
+      raw = rawAppended;
+    }
+    else
+    {
+      // Inline binary data starts after the element's start tag, and some white space.
+      const vtkTypeInt64 tag = array->GetXMLByteIndex();
+      const size_t close =
+        tag >= 0 ? source.find('>', static_cast<size_t>(tag)) : std::string::npos;
+      start = close == std::string::npos ? -1 : static_cast<vtkTypeInt64>(close + 1);
     }
     std::string header;
-    if (rawAppended)
+    if (start >= 0 && static_cast<size_t>(start) < source.size())
     {
-      header = source.substr(static_cast<size_t>(start), word);
+      if (raw)
+      {
+        header = source.substr(static_cast<size_t>(start), 3 * word);
+      }
+      else if (!decodeBase64(source, static_cast<size_t>(start), 3 * word, header))
+      {
+        header.clear();
+      }
     }
-    else if (!decodeBase64(source, static_cast<size_t>(start), 3 * word, header))
+    if (header.size() < 3 * word)
     {
-      header.clear();
-    }
-    if (header.size() < word)
-    {
-      vtkErrorMacro("The file is truncated inside its appended data.");
+      vtkErrorMacro("The file is corrupt or truncated: a compressed array has no complete "
+                    "header.");
       return 0;
     }
-    double blocks = 0.0;
-    for (size_t b = 0; b < word; ++b)
+    double values[3] = { 0.0, 0.0, 0.0 };
+    for (int v = 0; v < 3; ++v)
     {
-      const auto byte = static_cast<unsigned char>(header[bigEndian ? b : word - 1 - b]);
-      blocks = blocks * 256.0 + byte;
+      for (size_t b = 0; b < word; ++b)
+      {
+        const size_t at = v * word + (bigEndian ? b : word - 1 - b);
+        values[v] = values[v] * 256.0 + static_cast<unsigned char>(header[at]);
+      }
     }
     const double left = size - static_cast<double>(start);
-    if (blocks * static_cast<double>(word) > left)
+    if (values[0] * static_cast<double>(word) > left || values[1] > 1032.0 * left ||
+      values[2] > 1032.0 * left)
     {
-      vtkErrorMacro("The file is corrupt: a compressed array claims " << blocks << " blocks in the "
-                                                                      << left << " bytes left.");
+      vtkErrorMacro("The file is corrupt: a compressed array claims "
+        << values[0] << " blocks of " << values[1] << " bytes in the " << left << " bytes left.");
       return 0;
     }
   }

@@ -14,8 +14,8 @@
  * It also refuses files whose header claims more than the file can hold, before VTK allocates
  * for it: a piece's point or cell count beyond what its bytes could encode (a thousand values
  * per byte when compressed, the most zlib can expand), or a compressed array whose block count
- * exceeds the bytes left. VTK's reader trusts both, and a few corrupted bytes would otherwise
- * make it allocate gigabytes.
+ * or block size exceeds what the bytes left could hold. VTK's reader trusts these, and a few
+ * corrupted bytes would otherwise make it allocate gigabytes (found by fuzzing).
  *
  * @sa vtkMeshFileReader
  */
@@ -40,9 +40,9 @@ protected:
   ~vtkRobustXMLPolyDataReader() override = default;
 
   void CreateXMLParser() override;
-  int ReadPiece(vtkXMLDataElement* ePiece) override;
-  /// Whether the piece's counts and compressed headers fit in the file; 0 with an error if not.
-  int CheckPiece(vtkXMLDataElement* ePiece);
+  int ReadVTKFile(vtkXMLDataElement* eVTKFile) override;
+  /// Whether the counts and compressed headers fit in the file; 0 with an error if not.
+  int CheckSizes(vtkXMLDataElement* root);
 
   /// The bytes of the file or of the input string.
   const std::string& Source();
