@@ -20,6 +20,9 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(SWM_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (needs ParaView 5.11 or later)" ON)
 option(SWM_WRAP_PYTHON "Build the spectralwatermark Python package" ON)
 option(SWM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(SWM_SANITIZE
+  "Build with AddressSanitizer (leak checks included) and UndefinedBehaviorSanitizer; with clang, also the libFuzzer targets"
+  OFF)
 include(CTest)
 
 include(GNUInstallDirs)
@@ -30,6 +33,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(swm_warning_flags -Wall -Wextra)
 if (SWM_WARNINGS_AS_ERRORS)
   list(APPEND swm_warning_flags -Werror)
+endif ()
+
+if (SWM_SANITIZE)
+  # Everything built here is instrumented; VTK and the other system libraries are not.
+  set(swm_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${swm_sanitizers} -fno-omit-frame-pointer)
+  add_link_options(${swm_sanitizers})
+  if (CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif ()
 endif ()
 
 # ParaView brings its own VTK. Its exported VTK::mpi target refers to MPI::MPI_C, so MPI must

@@ -65,3 +65,6 @@ gtest_discover_tests(swmFilterTests
 
 add_subdirectory(Python)
 add_subdirectory(CommandLine)
+if (SWM_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(Fuzz)
+endif ()

@@ -1,0 +1,28 @@
+# libFuzzer targets, built with clang in the sanitizer build (SWM_SANITIZE). Each CTest test
+# tries SWM_FUZZ_RUNS inputs grown from the corpus in corpus/ (about 30 s), writing what it
+# finds into the build tree, never into the sources.
+set(SWM_FUZZ_SECONDS 60 CACHE STRING "Most seconds each fuzz test runs")
+# A fixed seed and count, so that a run finds the same inputs on any machine.
+set(SWM_FUZZ_RUNS 30000 CACHE STRING "Inputs each fuzz test tries")
+
+foreach (target IN ITEMS FuzzOFFReader FuzzReference)
+  add_executable(${target} ${target}.cxx)
+  target_link_libraries(${target} PRIVATE SpectralWatermark::Filters VTK::CommonCore
+    VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach ()
+
+foreach (pair IN ITEMS "FuzzOFFReader;off" "FuzzReference;reference")
+  list(GET pair 0 target)
+  list(GET pair 1 corpus)
+  set(found "${CMAKE_CURRENT_BINARY_DIR}/found-${corpus}")
+  file(MAKE_DIRECTORY "${found}")
+  add_test(NAME fuzz.${corpus}
+    COMMAND ${target} -seed=1 -runs=${SWM_FUZZ_RUNS} -max_total_time=${SWM_FUZZ_SECONDS}
+      -rss_limit_mb=2048 -timeout=20
+      -artifact_prefix=${found}/
+      "${found}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}")
+  set_tests_properties(fuzz.${corpus} PROPERTIES LABELS "fuzz"
+    TIMEOUT 600)
+endforeach ()

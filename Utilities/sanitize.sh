@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The core and filter tests under AddressSanitizer (with its leak checker) and
+# UndefinedBehaviorSanitizer, and the libFuzzer targets, in build-sanitize/ with clang.
+# Run after Utilities/setup.sh, which installs what this needs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSWM_SANITIZE=ON \
+  -DSWM_FUZZ_RUNS="${SWM_FUZZ_RUNS:-30000}"
+cmake --build build-sanitize -j"$jobs" \
+  --target swmCoreTests swmFilterTests FuzzOFFReader FuzzReference
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-sanitize -L 'core|filters|fuzz' -j"$jobs" --output-on-failure
