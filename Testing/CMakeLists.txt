@@ -39,6 +39,7 @@ add_executable(swmFilterTests
   Cxx/TestRobustXMLPolyDataReader.cxx
   Cxx/TestSpectralWatermarkEmbed.cxx
   Cxx/TestSpectralWatermarkExtract.cxx
+  Cxx/TestThreadDeterminism.cxx
   Cxx/TestWatermarkPatchFilter.cxx)
 target_link_libraries(swmFilterTests
   PRIVATE
