@@ -79,3 +79,19 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
     ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
     LABELS "paraview;examples;gui")
 endif ()
+
+# ParaView itself, under Xvfb: the GUI loads the plugin and runs the whole pipeline.
+if (SWM_BUILD_PARAVIEW_PLUGIN)
+  find_program(SWM_PARAVIEW paraview REQUIRED)
+  set(swm_gui_result "${CMAKE_CURRENT_BINARY_DIR}/gui_pipeline.txt")
+  add_test(NAME gui.pipeline
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithXvfb.py"
+      --expect "${swm_gui_result}" "0xc0ffee 0 1"
+      --compare "${swm_gui_result}.png"
+        "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/gui_pipeline_residual.png" 10
+      -- "${SWM_PARAVIEW}" "--script=${PROJECT_SOURCE_DIR}/Testing/GUI/TestParaViewGUI.py" --exit)
+  set_tests_properties(gui.pipeline PROPERTIES
+    ENVIRONMENT "SWM_PLUGIN=$<TARGET_FILE:SpectralWatermark>;SWM_MESH=${SWM_DATA_DIR}/bunny_libigl_3485v.off;SWM_RESULT=${swm_gui_result};PYTHONPATH=${swm_pythonpath}"
+    LABELS "gui;paraview"
+    TIMEOUT 600)
+endif ()

@@ -1,11 +1,12 @@
 """Runs a command against a private Xvfb display (ParaView renders through GLX), then compares
 the image it wrote with a baseline, if asked.
 
-    RunWithXvfb.py [--compare IMAGE BASELINE THRESHOLD] -- COMMAND ...
+    RunWithXvfb.py [--compare IMAGE BASELINE THRESHOLD] [--expect FILE TEXT] -- COMMAND ...
 
 The display gets GLX and is not reset between clients, which Mesa's software GLX needs. The
 exit status is the command's, or 1 when the image differs from the baseline by more than
-THRESHOLD (vtkImageDifference's thresholded error, as VTK's regression tests use).
+THRESHOLD (vtkImageDifference's thresholded error, as VTK's regression tests use), or when
+FILE does not hold TEXT (for the GUI, whose scripts cannot set its exit status).
 """
 
 import os
@@ -46,9 +47,16 @@ def compare(image, baseline, threshold):
 def main():
     args = sys.argv[1:]
     check = None
-    if args and args[0] == "--compare":
-        check = (args[1], args[2], float(args[3]))
-        args = args[4:]
+    expect = None
+    while args and args[0] in ("--compare", "--expect"):
+        if args[0] == "--compare":
+            check = (args[1], args[2], float(args[3]))
+            args = args[4:]
+        else:
+            expect = (args[1], args[2])
+            args = args[3:]
+        if expect and os.path.exists(expect[0]):
+            os.remove(expect[0])
     if args and args[0] == "--":
         args = args[1:]
     number = free_display()
@@ -65,6 +73,11 @@ def main():
     finally:
         server.terminate()
         server.wait()
+    if status == 0 and expect:
+        found = open(expect[0]).read().strip() if os.path.exists(expect[0]) else "(no file)"
+        print("%s holds %r; expected %r" % (expect[0], found, expect[1]))
+        if found != expect[1]:
+            status = 1
     if status == 0 and check and not compare(*check):
         status = 1
     sys.exit(status)
