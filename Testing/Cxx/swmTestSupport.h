@@ -20,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
+#include "vtkWeakPointer.h"
 
 #include <gtest/gtest.h>
 
@@ -52,13 +53,30 @@ public:
     this->Warnings = vtkSmartPointer<vtkCallbackCommand>::New();
     this->Warnings->SetClientData(&this->WarningText);
     this->Warnings->SetCallback(append);
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Errors);
-    algorithm->AddObserver(vtkCommand::WarningEvent, this->Warnings);
+    this->Algorithm = algorithm;
+    this->Executive = algorithm->GetExecutive();
+    this->ErrorTag = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->WarningTag = algorithm->AddObserver(vtkCommand::WarningEvent, this->Warnings);
     this->PipelineErrors = vtkSmartPointer<vtkCallbackCommand>::New();
     this->PipelineErrors->SetClientData(&this->PipelineErrorText);
     this->PipelineErrors->SetCallback(append);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->PipelineErrors);
+    this->PipelineTag = this->Executive->AddObserver(vtkCommand::ErrorEvent, this->PipelineErrors);
   }
+  /// The observers go with the catcher: the algorithm may outlive it.
+  ~MessageCatcher()
+  {
+    if (this->Algorithm)
+    {
+      this->Algorithm->RemoveObserver(this->ErrorTag);
+      this->Algorithm->RemoveObserver(this->WarningTag);
+    }
+    if (this->Executive)
+    {
+      this->Executive->RemoveObserver(this->PipelineTag);
+    }
+  }
+  MessageCatcher(const MessageCatcher&) = delete;
+  MessageCatcher& operator=(const MessageCatcher&) = delete;
   /// The algorithm's error messages; a failure its executive reported without any message
   /// of the algorithm's own shows as "(the pipeline failed)".
   std::string errors() const
@@ -79,6 +97,11 @@ private:
   vtkSmartPointer<vtkCallbackCommand> Errors;
   vtkSmartPointer<vtkCallbackCommand> PipelineErrors;
   vtkSmartPointer<vtkCallbackCommand> Warnings;
+  vtkWeakPointer<vtkAlgorithm> Algorithm;
+  vtkWeakPointer<vtkExecutive> Executive;
+  unsigned long ErrorTag = 0;
+  unsigned long WarningTag = 0;
+  unsigned long PipelineTag = 0;
 };
 
 inline vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
