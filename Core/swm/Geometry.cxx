@@ -299,16 +299,35 @@ Moments moments(const std::vector<SurfaceSample>& samples, const std::vector<cha
   return m;
 }
 
-double boundingBoxDiagonal(const std::vector<Point3>& points)
+BoundingBox boundingBox(const std::vector<Point3>& points)
 {
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
+  const double inf = std::numeric_limits<double>::infinity();
+  BoundingBox box{ { inf, inf, inf }, { -inf, -inf, -inf } };
   for (const Point3& p : points)
   {
-    low = low.cwiseMin(vec(p));
-    high = high.cwiseMax(vec(p));
+    for (int a = 0; a < 3; ++a)
+    {
+      box.low[a] = std::min(box.low[a], p[a]);
+      box.high[a] = std::max(box.high[a], p[a]);
+    }
   }
-  return points.empty() ? 0.0 : (high - low).norm();
+  return box;
+}
+
+double BoundingBox::longestSide() const
+{
+  return std::max(
+    { this->high[0] - this->low[0], this->high[1] - this->low[1], this->high[2] - this->low[2] });
+}
+
+double boundingBoxDiagonal(const std::vector<Point3>& points)
+{
+  if (points.empty())
+  {
+    return 0.0;
+  }
+  const BoundingBox box = boundingBox(points);
+  return (vec(box.high) - vec(box.low)).norm();
 }
 
 } // namespace swm

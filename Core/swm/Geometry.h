@@ -74,6 +74,14 @@ struct Moments
 Moments moments(const std::vector<SurfaceSample>& samples, const std::vector<char>* keep = nullptr);
 
 /// The bounding-box diagonal of the points.
+/// The axis-aligned box of the points; low = +inf, high = -inf when there are none.
+struct BoundingBox
+{
+  Point3 low;
+  Point3 high;
+  double longestSide() const;
+};
+BoundingBox boundingBox(const std::vector<Point3>& points);
 double boundingBoxDiagonal(const std::vector<Point3>& points);
 
 } // namespace swm

@@ -272,17 +272,7 @@ Side side(const SurfaceMesh& mesh)
     throw Error("MSDM2 needs meshes with triangles");
   }
   s.topology = edgeTopology(mesh.points, s.soup);
-  Point3 low = mesh.points.front();
-  Point3 high = low;
-  for (const Point3& p : mesh.points)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      low[a] = std::min(low[a], p[a]);
-      high[a] = std::max(high[a], p[a]);
-    }
-  }
-  s.largestSide = std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+  s.largestSide = boundingBox(mesh.points).longestSide();
   if (!(s.largestSide > 0.0))
   {
     throw Error("MSDM2 needs meshes of non-zero size");

@@ -87,16 +87,9 @@ DistanceGrid signedDistanceGrid(const SurfaceMesh& mesh, double spacing, int pad
     throw Error("the signed distance needs a mesh with triangles");
   }
   padding = std::max(padding, 2);
-  Point3 low = mesh.points.front();
-  Point3 high = low;
-  for (const Point3& p : mesh.points)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      low[a] = std::min(low[a], p[a]);
-      high[a] = std::max(high[a], p[a]);
-    }
-  }
+  const BoundingBox box = boundingBox(mesh.points);
+  const Point3& low = box.low;
+  const Point3& high = box.high;
   DistanceGrid grid;
   grid.spacing = spacing;
   double total = 1.0;

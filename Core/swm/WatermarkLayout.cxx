@@ -1,5 +1,7 @@
 #include "swm/WatermarkLayout.h"
 
+#include "swm/Geometry.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -123,18 +125,7 @@ void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<
 
 double longestBoundingBoxEdge(const std::vector<Point3>& points)
 {
-  Point3 low{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-    std::numeric_limits<double>::infinity() };
-  Point3 high{ -low[0], -low[1], -low[2] };
-  for (const Point3& p : points)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      low[a] = std::min(low[a], p[a]);
-      high[a] = std::max(high[a], p[a]);
-    }
-  }
-  return points.empty() ? 0.0 : std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+  return points.empty() ? 0.0 : boundingBox(points).longestSide();
 }
 
 } // namespace swm
