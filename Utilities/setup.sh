@@ -26,7 +26,7 @@ packages=(
   # toolchain
   build-essential cmake pkg-config git clang-format
   # the sanitizer build and the fuzzers
-  clang
+  clang libclang-rt-14-dev
   # ParaView 5.11 and the -dev packages its CMake configuration looks for
   paraview paraview-dev python3-paraview python3-dev mpi-default-dev
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools
