@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 PROGRAM = sys.argv[1]
@@ -69,6 +70,27 @@ class CommandLine(unittest.TestCase):
         same = run("patches", out, out, "--force")
         self.assertNotEqual(same.returncode, 0)
         self.assertIn("input", same.stderr)
+
+    def test_a_killed_embed_leaves_no_output_behind(self):
+        # Files are written under temporary names and renamed into place, so a run killed at
+        # any moment leaves neither a partial mesh nor a partial reference.
+        horse = os.path.join(DATA, "horse.ply")
+        out, ref = self.path("horse_w.ply"), self.path("horse_ref.vtp")
+        for delay in (0.5, 2.0, 3.5):
+            process = subprocess.Popen([PROGRAM, "embed", horse, out, "--reference", ref,
+                                        "--key", "k", "--message", "0xbeef",
+                                        "--patch-size", "7000", "--no-metrics", "--force"],
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            time.sleep(delay)
+            process.kill()
+            process.wait()
+            for path in (out, ref):
+                if os.path.exists(path):
+                    # Only a complete file may be there: the rename is the last step.
+                    self.assertEqual(run("metrics", horse, path, "--no-msdm2").returncode
+                                     if path == out else
+                                     run("extract", out, "--reference", path, "--key", "k",
+                                         "--no-align").returncode, 0, path)
 
     def test_bad_requests_fail_with_a_message_and_no_file(self):
         out = self.path("bunny.vtp")

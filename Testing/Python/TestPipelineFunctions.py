@@ -49,10 +49,24 @@ for call, kind in ((lambda: swm.read_mesh(os.path.join(folder, "missing.ply")),
                     swm.SpectralWatermarkError),
                    (lambda: swm.attack(bunny, "melt"), ValueError),
                    (lambda: swm.attack(bunny, "noise", loudness=3), ValueError),
-                   (lambda: swm.embed(bunny, key="", message="0x1"), swm.SpectralWatermarkError)):
+                   (lambda: swm.embed(bunny, key="", message="0x1"), swm.SpectralWatermarkError),
+                   (lambda: swm.attack("not a mesh", "noise"), TypeError)):
     try:
         call()
         raise AssertionError("no error from a bad call")
     except kind:
         pass
 print("read, embed, attack, extract, distortion and write work from Python")
+
+# In pvpython, ParaView sources work where meshes do.
+try:
+    from paraview import simple
+except ImportError:
+    simple = None
+if simple is not None:
+    source = simple.OpenDataFile(path)  # the watermarked bunny written above, as a proxy
+    found = swm.extract(reference, source, key="python key", expected="0xbadc0ffee",
+                        align=False)
+    assert found["bit_errors"] == 0 and found["detected"], found
+    assert swm.distortion(bunny, source, msdm2=False)["mrms"] > 0
+    print("ParaView sources are accepted")

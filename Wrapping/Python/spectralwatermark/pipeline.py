@@ -1,6 +1,7 @@
 """Plain-Python entry points for the usual jobs: read, embed, extract, attack and measure.
 
-Each function runs the module's VTK filters and returns VTK data objects or dictionaries, and
+Each function takes vtkPolyData or, in pvpython, ParaView sources (their output is fetched),
+runs the module's VTK filters and returns VTK data objects or dictionaries, and
 raises ``SpectralWatermarkError`` with VTK's message when a filter fails, so that a script
 never carries on with an empty result::
 
@@ -54,6 +55,18 @@ def _run(algorithm):
     return algorithm
 
 
+def _polydata(mesh):
+    """The vtkPolyData behind `mesh`: itself, or the output of a ParaView proxy (fetched to the
+    client), so that pvpython scripts can pass their pipeline objects."""
+    if hasattr(mesh, "SMProxy"):
+        from paraview import servermanager
+        mesh.UpdatePipeline()
+        mesh = servermanager.Fetch(mesh)
+    if mesh is None or not hasattr(mesh, "IsA") or not mesh.IsA("vtkPolyData"):
+        raise TypeError("expected a vtkPolyData or a ParaView source of one, got %r" % (mesh,))
+    return mesh
+
+
 def _field(data, name):
     array = data.GetFieldData().GetAbstractArray(name)
     if array is None:
@@ -76,7 +89,7 @@ def write_mesh(mesh, path, overwrite=False):
     writer = vtkMeshFileWriter()
     writer.SetFileName(str(path))
     writer.SetOverwrite(bool(overwrite))
-    writer.SetInputData(mesh)
+    writer.SetInputData(_polydata(mesh))
     _run(writer)
 
 
@@ -84,7 +97,7 @@ def embed(mesh, key, message, patch_size=1000, max_patches=0, chip_rate=3, stren
           band_start=1, threads=0):
     """Watermark `mesh`; returns (watermarked, reference). Keep the reference and the key."""
     patches = vtkWatermarkPatchFilter()
-    patches.SetInputData(mesh)
+    patches.SetInputData(_polydata(mesh))
     patches.SetPatchSize(patch_size)
     patches.SetMaximumNumberOfPatches(max_patches)
     filt = vtkSpectralWatermarkEmbed()
@@ -107,7 +120,8 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     in place or to share the reference's cells. Returns a dictionary with message, detected,
     score, false_alarm_probability and, when `expected` is given, bit_errors.
     """
-    current = suspect
+    reference = _polydata(reference)
+    current = _polydata(suspect)
     keep = []  # the filters own the intermediate outputs
     if align:
         aligner = vtkMeshAlignPowell()
@@ -173,7 +187,7 @@ def attack(mesh, kind, **parameters):
     if kind not in _ATTACKS:
         raise ValueError("unknown attack %r; one of %s" % (kind, ", ".join(sorted(_ATTACKS))))
     filt = vtkMeshAttack()
-    filt.SetInputData(mesh)
+    filt.SetInputData(_polydata(mesh))
     filt.SetAttackType(_ATTACKS[kind])
     if kind == "sinc":
         filt.SetIterations(20)
@@ -198,8 +212,8 @@ def distortion(reference, distorted, msdm2=True, threads=0):
     """MRMS and Hausdorff (relative to the reference's bounding-box diagonal), vertex SNR in dB
     (None unless both meshes have the same cells) and MSDM2 (None unless `msdm2`)."""
     filt = vtkMeshDistortion()
-    filt.SetReferenceData(reference)
-    filt.SetDistortedData(distorted)
+    filt.SetReferenceData(_polydata(reference))
+    filt.SetDistortedData(_polydata(distorted))
     filt.SetComputeMSDM2(bool(msdm2))
     filt.SetNumberOfThreads(threads)
     _run(filt)
