@@ -34,9 +34,14 @@ class vtkPolyData;
 class SPECTRALWATERMARKFILTERS_EXPORT vtkConnectivityResample : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkConnectivityResample* New();
   vtkTypeMacro(vtkConnectivityResample, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -74,12 +79,24 @@ protected:
   vtkConnectivityResample();
   ~vtkConnectivityResample() override = default;
 
+  /**
+   * Both ports take vtkPolyData. Port 1 is optional to the pipeline, so that a GUI can connect
+   * the ports one at a time; RequestData reports a missing input.
+   */
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Casts the reference's normal rays onto the suspect (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods.
+   */
   double SearchRadius = 0.02;
   int NumberOfThreads = 0;
+  ///@}
 
 private:
   vtkConnectivityResample(const vtkConnectivityResample&) = delete;

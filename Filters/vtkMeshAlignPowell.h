@@ -39,10 +39,20 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkMeshAlignPowell : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkMeshAlignPowell* New();
   vtkTypeMacro(vtkMeshAlignPowell, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
+  /**
+   * Where the fine search starts (see CoarseMode): MOMENTS, from the moments of inertia of the
+   * surfaces and of partial reference shapes; INITIAL, from InitialTransform; NONE, from the
+   * identity.
+   */
   enum CoarseModes
   {
     MOMENTS = 0,
@@ -147,10 +157,21 @@ protected:
   vtkMeshAlignPowell();
   ~vtkMeshAlignPowell() override = default;
 
+  /**
+   * Both ports take vtkPolyData. Port 1 is optional to the pipeline, so that a GUI can connect
+   * the ports one at a time; RequestData reports a missing input.
+   */
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Aligns the suspect to the reference (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods.
+   */
   int CoarseMode = MOMENTS;
   double InitialTransform[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
   bool AllowScaling = true;
@@ -161,6 +182,7 @@ protected:
   double SearchRadius = 0.05;
   bool AlignPerPatch = false;
   int NumberOfThreads = 0;
+  ///@}
 
 private:
   vtkMeshAlignPowell(const vtkMeshAlignPowell&) = delete;

@@ -45,10 +45,18 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkMeshAttack : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkMeshAttack* New();
   vtkTypeMacro(vtkMeshAttack, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
+  /**
+   * The attacks of SetAttackType, described in the class description.
+   */
   enum AttackTypes
   {
     NOISE = 0,
@@ -62,6 +70,10 @@ public:
     IMPLICIT_REMESHING = 8
   };
 
+  /**
+   * Subdivision: vtkLinearSubdivisionFilter, vtkLoopSubdivisionFilter or
+   * vtkButterflySubdivisionFilter.
+   */
   enum SubdivisionSchemes
   {
     LINEAR = 0,
@@ -69,6 +81,9 @@ public:
     BUTTERFLY = 2
   };
 
+  /**
+   * Noise: uniform in [-a, a], or Gaussian with standard deviation a.
+   */
   enum NoiseDistributions
   {
     UNIFORM = 0,
@@ -187,6 +202,10 @@ protected:
   vtkMeshAttack() = default;
   ~vtkMeshAttack() override = default;
 
+  /**
+   * Applies AttackType: noise, smoothing, quantization and similarity here, the others through
+   * RemeshingAttack() or ImplicitRemeshing().
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   /// The attacks that change the connectivity, through VTK filters.
@@ -194,6 +213,10 @@ protected:
   /// Re-extracts the surface from its sampled signed distance.
   int ImplicitRemeshing(vtkPolyData* input, vtkPolyData* output);
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods.
+   */
   int AttackType = NOISE;
   int Seed = 1;
   double Amplitude = 0.001;
@@ -209,6 +232,7 @@ protected:
   double CropFraction = 0.3;
   double PassBand = 0.1;
   double RemeshVertexRatio = 1.0;
+  ///@}
 
 private:
   vtkMeshAttack(const vtkMeshAttack&) = delete;

@@ -32,9 +32,14 @@ class vtkTable;
 class SPECTRALWATERMARKFILTERS_EXPORT vtkMeshDistortion : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkMeshDistortion* New();
   vtkTypeMacro(vtkMeshDistortion, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -81,14 +86,29 @@ protected:
   vtkMeshDistortion();
   ~vtkMeshDistortion() override = default;
 
+  /**
+   * Both ports take vtkPolyData. Port 1 is optional to the pipeline, so that a GUI can connect
+   * the ports one at a time; RequestData reports a missing input.
+   */
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Output port 0 is vtkPolyData, output port 1 a vtkTable.
+   */
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Measures the distorted mesh against the reference (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods.
+   */
   bool ComputeMSDM2 = true;
   double SamplesPerTriangle = 10.0;
   int NumberOfThreads = 0;
+  ///@}
 
 private:
   vtkMeshDistortion(const vtkMeshDistortion&) = delete;

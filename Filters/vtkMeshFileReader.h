@@ -20,9 +20,14 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkMeshFileReader : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkMeshFileReader* New();
   vtkTypeMacro(vtkMeshFileReader, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -41,9 +46,13 @@ protected:
   vtkMeshFileReader();
   ~vtkMeshFileReader() override;
 
+  /**
+   * Reads FileName with the reader for its extension.
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  /// The file name; see SetFileName().
   char* FileName = nullptr;
 
 private:

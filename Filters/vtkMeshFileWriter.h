@@ -26,9 +26,14 @@ class vtkPolyData;
 class SPECTRALWATERMARKFILTERS_EXPORT vtkMeshFileWriter : public vtkWriter
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkMeshFileWriter* New();
   vtkTypeMacro(vtkMeshFileWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -52,17 +57,31 @@ public:
    */
   static bool IsSupportedFileName(VTK_FILEPATH const char* fileName);
 
+  /**
+   * The input as vtkPolyData; nullptr when there is none.
+   */
   vtkPolyData* GetInput();
 
 protected:
   vtkMeshFileWriter();
   ~vtkMeshFileWriter() override;
 
+  /**
+   * Writes the input to a temporary file next to FileName, then renames it into place.
+   */
   void WriteData() override;
+  /**
+   * The input must be vtkPolyData.
+   */
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods.
+   */
   char* FileName = nullptr;
   bool Overwrite = true;
+  ///@}
 
 private:
   vtkMeshFileWriter(const vtkMeshFileWriter&) = delete;

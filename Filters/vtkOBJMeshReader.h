@@ -26,9 +26,14 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkOBJMeshReader : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkOBJMeshReader* New();
   vtkTypeMacro(vtkOBJMeshReader, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -42,9 +47,13 @@ protected:
   vtkOBJMeshReader();
   ~vtkOBJMeshReader() override;
 
+  /**
+   * Reads FileName.
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  /// The file name; see SetFileName().
   char* FileName = nullptr;
 
 private:

@@ -24,9 +24,14 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkOFFReader : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkOFFReader* New();
   vtkTypeMacro(vtkOFFReader, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -45,9 +50,13 @@ protected:
   vtkOFFReader();
   ~vtkOFFReader() override;
 
+  /**
+   * Reads FileName.
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  /// The file name; see SetFileName().
   char* FileName = nullptr;
 
 private:

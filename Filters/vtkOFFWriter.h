@@ -21,9 +21,14 @@ class vtkPolyData;
 class SPECTRALWATERMARKFILTERS_EXPORT vtkOFFWriter : public vtkWriter
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkOFFWriter* New();
   vtkTypeMacro(vtkOFFWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -33,15 +38,25 @@ public:
   vtkGetFilePathMacro(FileName);
   ///@}
 
+  /**
+   * The input as vtkPolyData; nullptr when there is none.
+   */
   vtkPolyData* GetInput();
 
 protected:
   vtkOFFWriter();
   ~vtkOFFWriter() override;
 
+  /**
+   * Writes the input's points and polygons to FileName.
+   */
   void WriteData() override;
+  /**
+   * The input must be vtkPolyData.
+   */
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
+  /// The file name; see SetFileName().
   char* FileName = nullptr;
 
 private:

@@ -31,23 +31,41 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkRobustXMLPolyDataReader : public vtkXMLPolyDataReader
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkRobustXMLPolyDataReader* New();
   vtkTypeMacro(vtkRobustXMLPolyDataReader, vtkXMLPolyDataReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
 protected:
   vtkRobustXMLPolyDataReader() = default;
   ~vtkRobustXMLPolyDataReader() override = default;
 
+  /**
+   * Creates a vtkXMLDataParser that turns Expat's reparse deferral off (where the Expat built
+   * against has XML_SetReparseDeferralEnabled).
+   */
   void CreateXMLParser() override;
+  /**
+   * Runs CheckSizes() once the XML is parsed and before any array is read, then reads as
+   * vtkXMLPolyDataReader does; 0 when the sizes do not fit.
+   */
   int ReadVTKFile(vtkXMLDataElement* eVTKFile) override;
   /// Whether the counts and compressed headers fit in the file; 0 with an error if not.
   int CheckSizes(vtkXMLDataElement* root);
 
   /// The bytes of the file or of the input string.
   const std::string& Source();
+  ///@{
+  /**
+   * Source()'s bytes, and whether they have been loaded for the current read.
+   */
   std::string SourceBytes;
   bool SourceLoaded = false;
+  ///@}
 
 private:
   vtkRobustXMLPolyDataReader(const vtkRobustXMLPolyDataReader&) = delete;

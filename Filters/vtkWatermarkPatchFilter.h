@@ -32,9 +32,14 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkWatermarkPatchFilter : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
   static vtkWatermarkPatchFilter* New();
   vtkTypeMacro(vtkWatermarkPatchFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
 
   ///@{
   /**
@@ -69,12 +74,20 @@ protected:
   vtkWatermarkPatchFilter();
   ~vtkWatermarkPatchFilter() override = default;
 
+  /**
+   * Lays out and grows the patches (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods.
+   */
   vtkIdType PatchSize = 1000;
   vtkIdType MaximumNumberOfPatches = 0;
   vtkIdType SeedIds[2] = { -1, -1 };
+  ///@}
 
 private:
   vtkWatermarkPatchFilter(const vtkWatermarkPatchFilter&) = delete;

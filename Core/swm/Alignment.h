@@ -10,8 +10,10 @@
 namespace swm
 {
 
+/// What alignSurfaces() is asked for: the parameters of vtkMeshAlignPowell.
 struct AlignmentOptions
 {
+  /// Where the fine search starts.
   enum class Coarse
   {
     /// From moments of inertia of the surfaces and of partial reference shapes.
@@ -21,6 +23,7 @@ struct AlignmentOptions
     /// From the identity.
     None
   };
+  /// The coarse step.
   Coarse coarse = Coarse::Moments;
   /// Suspect-to-reference start for Coarse::Initial.
   Matrix4 initialTransform = identityMatrix();
@@ -28,7 +31,8 @@ struct AlignmentOptions
   bool allowScaling = true;
   /// Objective evaluations of the fine step.
   int maximumIterations = 600;
-  /// Stop when the parameters change by less than this (relative).
+  /// Stop when the parameters change by less than this: rotations in radians, translations in
+  /// bounding-box diagonals, the scale as its logarithm.
   double tolerance = 1e-6;
   /// Reference triangles sampled for the error.
   Index numberOfSamples = 1500;
@@ -40,6 +44,7 @@ struct AlignmentOptions
   bool alignPerPatch = false;
 };
 
+/// What alignSurfaces() found.
 struct AlignmentResult
 {
   /// Suspect-to-reference transform.
@@ -48,12 +53,17 @@ struct AlignmentResult
   double error = 0.0;
   /// Share of the sample rays that hit the suspect.
   double hitFraction = 0.0;
-  /// With alignPerPatch: each patch's suspect-to-reference transform and error.
+  ///@{
+  /// With alignPerPatch: each patch's suspect-to-reference transform and error (as `error`).
   std::vector<Matrix4> patchMatrices;
   std::vector<double> patchErrors;
-  /// Coarse candidates scored, and objective evaluations of the fine steps.
+  ///@}
+  ///@{
+  /// Coarse candidates scored, and objective evaluations of the fine steps (per-patch fits
+  /// included).
   Index candidates = 0;
   Index evaluations = 0;
+  ///@}
 };
 
 /**

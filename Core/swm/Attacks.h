@@ -12,6 +12,7 @@ namespace swm
 {
 
 /**
+ * @file Attacks.h
  * Geometric attacks on a mesh's points, as in the 3D watermarking benchmark of Wang, Lavoue,
  * Denis and Baskurt (2010). Each is deterministic for a given seed: random numbers come from
  * std::mt19937_64, whose sequence the C++ standard fixes, turned into reals here rather than by
@@ -21,6 +22,7 @@ namespace swm
 /// Mean distance from the points to their centroid: the unit of noise amplitudes.
 double meanDistanceToCentroid(const std::vector<Point3>& points);
 
+/// The distribution of addNoise().
 enum class NoiseDistribution
 {
   Uniform,
@@ -46,6 +48,7 @@ std::vector<Point3> quantize(const std::vector<Point3>& points, int bits);
 Matrix4 randomSimilarity(
   std::uint64_t seed, double minimumScale, double maximumScale, double translation);
 
+/// Every point mapped by `matrix` (see transformPoint()).
 std::vector<Point3> transformPoints(const std::vector<Point3>& points, const Matrix4& matrix);
 
 } // namespace swm

@@ -32,9 +32,13 @@ class ChipSequence
 public:
   /// Throws swm::Error for an empty key.
   explicit ChipSequence(const std::string& key);
+  /// Overwrites the derived master key with zeros.
   ~ChipSequence();
+  ///@{
+  /// Copies give the same chips.
   ChipSequence(const ChipSequence&) = default;
   ChipSequence& operator=(const ChipSequence&) = default;
+  ///@}
 
   /// The first `count` chips of patch `patch`, axis `axis`.
   std::vector<std::int8_t> chips(Index patch, int axis, Index count) const;

@@ -24,8 +24,10 @@ namespace swm
 class Dijkstra
 {
 public:
+  /// No distance limit: the default of run()'s `maximumDistance`.
   static constexpr double Unbounded = std::numeric_limits<double>::infinity();
 
+  /// A workspace for `graph`, which must outlive it.
   explicit Dijkstra(const MeshGraph& graph);
 
   /**
@@ -38,9 +40,12 @@ public:
   void run(const std::vector<Index>& sources, Visitor&& visit, double maximumDistance = Unbounded,
     const std::vector<char>* allowed = nullptr);
 
-  /// Results of the last run, valid for vertices it settled.
+  ///@{
+  /// Results of the last run: whether it settled `v` and, valid for settled vertices only (as
+  /// are source() and parent()), the distance from the nearest source along edges.
   bool settled(Index v) const { return this->State[v] == SettledState; }
   double distance(Index v) const { return this->Distance[v]; }
+  ///@}
   /// Position in the `sources` list of the vertex's nearest source.
   Index source(Index v) const { return this->Source[v]; }
   /// The previous vertex on the shortest path, -1 for a source.
@@ -48,6 +53,7 @@ public:
   /// Vertices settled by the last run, in the order they were settled.
   const std::vector<Index>& settledOrder() const { return this->Order; }
 
+  /// The graph this workspace runs on.
   const MeshGraph& graph() const { return this->Graph; }
 
 private:

@@ -15,15 +15,18 @@ namespace swm
 /// What one embedding did to one patch.
 struct PatchEmbedding
 {
+  /// The patch's vertex count.
   Index vertices = 0;
   /// Largest |lambda| of the band: how high a frequency the watermark reaches.
   double highestEigenvalue = 0.0;
 };
 
+/// What embedWatermark() made.
 struct EmbeddingResult
 {
   /// The watermarked points: moved inside patches, identical elsewhere.
   std::vector<Point3> points;
+  /// One entry per patch, in patch order.
   std::vector<PatchEmbedding> patches;
 };
 

@@ -30,15 +30,20 @@ struct ExtractionResult
   double statistic = 0.0;
   /// T over the number of bits: 1 on average without a watermark.
   double score = 0.0;
+  ///@{
   /// An upper bound on the probability that a mesh without this key's watermark scores T or
   /// more; its base-10 logarithm is kept as well, since it underflows for strong watermarks.
   double falseAlarmProbability = 1.0;
   double log10FalseAlarmProbability = 0.0;
+  ///@}
+  /// Whether the false-alarm bound is at most the threshold asked for.
   bool detected = false;
+  ///@{
   /// Per patch: its agreement with the decoded message (about 0.9 intact, 0 for noise), and
   /// the share of its vertices that were sampled.
   std::vector<double> patchCorrelation;
   std::vector<double> patchCoverage;
+  ///@}
 };
 
 /// The changes of the band's spectral coefficients, suspect minus reference: all extraction

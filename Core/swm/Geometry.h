@@ -14,10 +14,13 @@ namespace swm
 /// A row-major 4x4 matrix of an affine map, as VTK's vtkMatrix4x4 stores it.
 using Matrix4 = std::array<double, 16>;
 
+/// The identity map.
 Matrix4 identityMatrix();
+/// The product a b: the map that applies b first, then a.
 Matrix4 multiply(const Matrix4& a, const Matrix4& b);
 /// The inverse of an affine map with an invertible linear part.
 Matrix4 inverse(const Matrix4& m);
+/// The image of a point: linear part and translation.
 Point3 transformPoint(const Matrix4& m, const Point3& p);
 /// The linear part only (directions).
 Point3 transformVector(const Matrix4& m, const Point3& v);
@@ -27,12 +30,15 @@ double similarityScale(const Matrix4& m);
 /// Triangles of a polygon mesh: each polygon fanned from its first vertex.
 struct TriangleSoup
 {
+  /// The three vertex ids of each triangle, in the polygon's orientation.
   std::vector<std::array<Index, 3>> triangles;
   /// Which polygon each triangle came from.
   std::vector<Index> polygon;
 };
+/// Fans every polygon from its first vertex; polygons of fewer than three vertices give none.
 TriangleSoup triangulate(const PolygonList& polygons);
 
+/// The area of triangle `t` of `points`.
 double triangleArea(const std::vector<Point3>& points, const std::array<Index, 3>& t);
 /// The total area of the triangles.
 double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup);
@@ -51,8 +57,11 @@ std::vector<Point3> vertexNormals(const std::vector<Point3>& points, const Polyg
 /// A point on a triangle, with the triangle it lies on.
 struct SurfaceSample
 {
+  /// Where the point lies.
   Point3 position;
+  /// The unit normal of its triangle (zero for a degenerate one).
   Point3 normal;
+  /// Its triangle's index in the TriangleSoup.
   Index triangle;
 };
 
@@ -67,21 +76,31 @@ std::vector<SurfaceSample> sampleSurface(
 /// Centroid and covariance of a point set, the moments of the paper's eq. 8.
 struct Moments
 {
+  /// The mean position.
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  /// The mean of (p - centroid)(p - centroid)^T, divided by count (not count - 1).
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  /// The number of samples used.
   Index count = 0;
 };
+/// The moments of the samples' positions: all of them, or those with a non-zero `keep` entry.
+/// All zero when no sample is used.
 Moments moments(const std::vector<SurfaceSample>& samples, const std::vector<char>* keep = nullptr);
 
-/// The bounding-box diagonal of the points.
-/// The axis-aligned box of the points; low = +inf, high = -inf when there are none.
+/// An axis-aligned box.
 struct BoundingBox
 {
+  ///@{
+  /// The smallest and the largest coordinate along each axis.
   Point3 low;
   Point3 high;
+  ///@}
+  /// The longest of the box's three edges.
   double longestSide() const;
 };
+/// The axis-aligned box of the points; low = +inf, high = -inf when there are none.
 BoundingBox boundingBox(const std::vector<Point3>& points);
+/// The length of the bounding-box diagonal of the points; 0 when there are none.
 double boundingBoxDiagonal(const std::vector<Point3>& points);
 
 } // namespace swm

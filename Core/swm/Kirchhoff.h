@@ -10,6 +10,7 @@
 namespace swm
 {
 
+/// The sparse matrix type of Kirchhoff matrices (column-major, Eigen's default).
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
 /**

@@ -15,17 +15,23 @@ struct MSDM2Result
   /// The mean of the two directions: the value the benchmark reports. 0 for identical meshes;
   /// in practice below 1.
   double distance = 0.0;
+  ///@{
+  /// The pooled distance of each direction: the distorted mesh's vertices matched on the
+  /// reference, and the reverse.
   double distortedToReference = 0.0;
   double referenceToDistorted = 0.0;
+  ///@}
   /// Per vertex of the distorted mesh, its local distortion averaged over the scales.
   std::vector<double> local;
 };
 
+/// The scales msdm2() compares at, and how it runs.
 struct MSDM2Options
 {
   /// Scales i = 0 .. scales-1, with curvature radius (0.002 + 0.001 i) and neighbourhood radius
   /// five times that, both relative to the largest bounding-box side.
   int scales = 3;
+  /// Threads and progress.
   Execution execution;
 };
 

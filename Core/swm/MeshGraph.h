@@ -17,30 +17,45 @@ namespace swm
 class MeshGraph
 {
 public:
+  /// One end of an edge, seen from the other.
   struct Neighbour
   {
+    /// The neighbouring vertex.
     Index vertex;
+    /// The edge's Euclidean length.
     double length;
   };
 
   /// A contiguous, read-only run of neighbours.
   struct NeighbourRange
   {
+    ///@{
+    /// The run is [first, last).
     const Neighbour* first;
     const Neighbour* last;
+    ///@}
+    ///@{
+    /// For range-based for loops.
     const Neighbour* begin() const { return first; }
     const Neighbour* end() const { return last; }
+    ///@}
+    /// The number of neighbours.
     Index size() const { return static_cast<Index>(last - first); }
   };
 
+  /// A graph without vertices.
   MeshGraph() = default;
 
   /// Throws swm::Error on a polygon index outside [0, points.size()).
   static MeshGraph fromPolygons(const std::vector<Point3>& points, const PolygonList& polygons);
 
+  /// The number of vertices: that of the points, including vertices without edges.
   Index numberOfVertices() const { return static_cast<Index>(this->RowStart.size()) - 1; }
+  /// The number of undirected edges.
   Index numberOfEdges() const { return static_cast<Index>(this->Neighbours.size()) / 2; }
+  /// The number of neighbours of `v`.
   Index degree(Index v) const { return this->RowStart[v + 1] - this->RowStart[v]; }
+  /// The neighbours of `v`, by ascending vertex id.
   NeighbourRange neighbours(Index v) const
   {
     return { this->Neighbours.data() + this->RowStart[v],

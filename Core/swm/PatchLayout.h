@@ -33,6 +33,7 @@ struct PatchLayout
   /// Things the user should know, such as a mesh smaller than the patch size.
   std::vector<std::string> warnings;
 
+  /// The number of patches.
   Index size() const { return static_cast<Index>(this->centers.size()); }
   /// Patch of every vertex, -1 outside all patches.
   std::vector<Index> patchIds(Index numberOfVertices) const;

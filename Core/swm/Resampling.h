@@ -10,6 +10,7 @@
 namespace swm
 {
 
+/// What resampleAlongNormals() gives, per reference vertex.
 struct ResampleResult
 {
   /// The resampled position of every reference vertex.

@@ -12,13 +12,18 @@ namespace swm
 /// Samples of a signed distance on a regular grid; x varies fastest, as in vtkImageData.
 struct DistanceGrid
 {
+  /// The number of samples along x, y and z.
   std::array<Index, 3> dimensions{ 0, 0, 0 };
+  /// The position of sample (0, 0, 0).
   Point3 origin{ 0.0, 0.0, 0.0 };
+  /// The distance between neighbouring samples, the same along every axis.
   double spacing = 0.0;
+  ///@{
   /// Negative inside, positive outside. Samples farther than `band` from the surface hold
   /// +/- band: only their sign is known.
   std::vector<float> values;
   double band = 0.0;
+  ///@}
 };
 
 /**

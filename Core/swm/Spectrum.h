@@ -19,6 +19,7 @@ struct Spectrum
   /// Orthonormal eigenvectors, one column per eigenvalue.
   Eigen::MatrixXd vectors;
 
+  /// The number of eigenpairs.
   Index size() const { return static_cast<Index>(this->values.size()); }
 };
 
@@ -59,6 +60,7 @@ public:
   /// semi-definite). Requires count < K.rows().
   Spectrum lowest(const SparseMatrix& kirchhoff, Index count) const;
 
+  /// A short name of the method, for error messages and benchmark reports.
   virtual const char* name() const = 0;
 
 protected:

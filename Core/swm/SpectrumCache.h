@@ -19,6 +19,7 @@ namespace swm
 class SpectrumCache
 {
 public:
+  /// Keeps spectra up to `maximumBytes` in all (1 GiB by default). Call reset() before use.
   explicit SpectrumCache(size_t maximumBytes = size_t(1) << 30);
 
   /// Forgets every spectrum and prepares for `numberOfPatches` patches.
@@ -28,7 +29,9 @@ public:
   /// for different patches.
   std::shared_ptr<const Spectrum> get(Index patch, const std::function<Spectrum()>& compute);
 
+  /// The memory the kept spectra take: 8 bytes per eigenvector entry and eigenvalue.
   size_t bytes() const { return this->Bytes.load(); }
+  /// The number of patches of the last reset().
   Index size() const { return static_cast<Index>(this->Spectra.size()); }
 
 private:

@@ -13,11 +13,14 @@ namespace swm
 /// Distances from points spread over one surface to another surface.
 struct OneSidedDistance
 {
+  ///@{
   /// Root mean square and mean over the area samples, so weighted by area.
   double rms = 0.0;
   double mean = 0.0;
+  ///@}
   /// The largest distance over the area samples and the vertices.
   double maximum = 0.0;
+  /// The number of area samples (the vertices not counted).
   Index samples = 0;
 };
 
@@ -33,21 +36,30 @@ struct SurfaceDistance
   OneSidedDistance backward; ///< from the second mesh to the first
   double diagonal = 0.0;     ///< bounding-box diagonal of the first mesh
 
+  /// The larger one-sided RMS distance, in model units.
   double mrms() const { return forward.rms > backward.rms ? forward.rms : backward.rms; }
+  /// The larger one-sided maximum, in model units.
   double hausdorff() const
   {
     return forward.maximum > backward.maximum ? forward.maximum : backward.maximum;
   }
+  ///@{
+  /// mrms() and hausdorff() over `diagonal`; 0 when the diagonal is 0.
   double relativeMRMS() const { return diagonal > 0.0 ? mrms() / diagonal : 0.0; }
   double relativeHausdorff() const { return diagonal > 0.0 ? hausdorff() / diagonal : 0.0; }
+  ///@}
 };
 
+/// How surfaceDistance() samples and runs.
 struct SurfaceDistanceOptions
 {
+  ///@{
   /// Area samples per triangle of the sampled mesh, and a floor on their number. Each sample
   /// set is a Sobol sequence, so the result is deterministic.
   double samplesPerTriangle = 10.0;
   Index minimumSamples = 100000;
+  ///@}
+  /// Threads and progress.
   Execution execution;
 };
 

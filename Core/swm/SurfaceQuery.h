@@ -7,9 +7,9 @@ namespace swm
 {
 
 /**
- * Geometric queries against a fixed surface. The core states what it needs; the VTK module
- * answers with a vtkStaticCellLocator. Implementations must be safe to call from several
- * threads at once.
+ * Geometric queries against a fixed surface. The core states what it needs; the filters answer
+ * with swm::TriangleBVH (which says why it is not a VTK locator). Implementations must be safe
+ * to call from several threads at once.
  */
 class SurfaceQuery
 {

@@ -33,11 +33,15 @@ public:
   /// The nearest point of the surface to a query point.
   struct Closest
   {
+    /// The nearest point.
     Point3 point{ 0.0, 0.0, 0.0 };
+    /// Its distance from the query point.
     double distance = std::numeric_limits<double>::infinity();
+    ///@{
     /// The triangle, numbered as in triangulate(polygons), and its corners.
     Index triangle = -1;
     std::array<Index, 3> vertices{ -1, -1, -1 };
+    ///@}
     /// Barycentric weights of `point` over `vertices`. On an edge or at a corner, the weights
     /// of the other corners are exactly zero, which tells the nearest feature apart.
     std::array<double, 3> weights{ 0.0, 0.0, 0.0 };
@@ -45,6 +49,7 @@ public:
   /// `distance` is infinite, and `triangle` is -1, when the surface has no triangles.
   Closest closestPoint(const Point3& p) const;
 
+  /// The number of triangles, after fanning the polygons.
   Index numberOfTriangles() const { return static_cast<Index>(this->Triangles.size()); }
 
 private:

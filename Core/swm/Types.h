@@ -19,6 +19,7 @@ namespace swm
 /// Vertex, edge and polygon index; the same width as vtkIdType on 64-bit builds.
 using Index = std::int64_t;
 
+/// A point or a vector: x, y, z.
 using Point3 = std::array<double, 3>;
 
 /// Invalid input or an impossible request. The message is written for the user.
@@ -32,10 +33,14 @@ public:
 /// connectivity[offsets[i]] ... connectivity[offsets[i + 1] - 1].
 struct PolygonList
 {
+  /// Where each polygon starts in `connectivity`, and then the end: size() + 1 entries from 0.
   std::vector<Index> offsets{ 0 };
+  /// The vertex ids of every polygon, one polygon after another.
   std::vector<Index> connectivity;
 
+  /// The number of polygons.
   Index size() const { return static_cast<Index>(offsets.size()) - 1; }
+  /// Appends a polygon.
   void add(std::initializer_list<Index> polygon)
   {
     connectivity.insert(connectivity.end(), polygon.begin(), polygon.end());
@@ -46,16 +51,19 @@ struct PolygonList
 /// A polygon mesh as the core sees it.
 struct SurfaceMesh
 {
+  /// The vertices; polygons refer to them by index.
   std::vector<Point3> points;
+  /// The faces.
   PolygonList polygons;
 
+  /// The number of vertices.
   Index numberOfPoints() const { return static_cast<Index>(points.size()); }
 };
 
 /// Receives progress in [0, 1] from the calling thread; returns false to ask the work to stop.
 using ProgressFunction = std::function<bool(double progress)>;
 
-/// Thrown when a ProgressCallback asked the work to stop.
+/// Thrown when a ProgressFunction asked the work to stop.
 class Aborted : public std::runtime_error
 {
 public:

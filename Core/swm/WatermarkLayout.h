@@ -20,15 +20,20 @@ namespace swm
  */
 struct WatermarkLayout
 {
+  /// The number of message bits, m.
   Index messageLength = 0;
+  /// Chips per bit, in every patch and along every axis.
   Index chipRate = 1;
+  /// The band's first spectral coefficient, counting the constant one as 0.
   Index bandStart = 1;
   /// The amplitude of each chip: strength times the longest bounding-box edge of the model.
   double alpha = 0.0;
 
+  /// Chips per patch and axis: messageLength * chipRate.
   Index bandLength() const { return this->messageLength * this->chipRate; }
   /// Eigenpairs each patch must provide: the constant one, any skipped, and the band.
   Index coefficientCount() const { return this->bandStart + this->bandLength(); }
+  /// The bit that chip `chip` carries: chip mod messageLength.
   Index bitOfChip(Index chip) const { return chip % this->messageLength; }
 };
 
