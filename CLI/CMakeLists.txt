@@ -14,6 +14,7 @@ add_executable(spectral-watermark
 target_link_libraries(spectral-watermark
   PRIVATE
     SpectralWatermark::Filters
+    swm_core
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonExecutionModel
@@ -25,6 +26,9 @@ target_compile_definitions(spectral-watermark
     SWM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
     SWM_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py")
 target_compile_options(spectral-watermark PRIVATE ${swm_warning_flags})
+# Installed, the program finds the module's library beside it, wherever the prefix is.
+file(RELATIVE_PATH swm_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(spectral-watermark PROPERTIES INSTALL_RPATH "$ORIGIN/${swm_bin_to_lib}")
 install(TARGETS spectral-watermark RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(FILES "${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/SpectralWatermark")

@@ -11,6 +11,9 @@
 #include "vtkPolyData.h"
 #include "vtkWatermarkPatchFilter.h"
 
+#include "swm/KeyFile.h"
+#include "swm/Types.h"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -18,9 +21,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <unistd.h>
 #include <vector>
 
@@ -217,23 +218,13 @@ std::string KeyOptions::resolve() const
   std::string resolved;
   if (!this->keyFile.empty())
   {
-    std::ifstream file(this->keyFile, std::ios::binary);
-    if (!file)
+    try
     {
-      throw CommandError("cannot read the key file " + this->keyFile);
+      resolved = swm::readKeyFile(this->keyFile);
     }
-    resolved.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-    if (!resolved.empty() && resolved.back() == '\n')
+    catch (const swm::Error& e)
     {
-      resolved.pop_back();
-      if (!resolved.empty() && resolved.back() == '\r')
-      {
-        resolved.pop_back();
-      }
-    }
-    if (resolved.empty())
-    {
-      throw CommandError("the key file " + this->keyFile + " is empty");
+      throw CommandError(e.what());
     }
   }
   else if (!this->key.empty())

@@ -7,6 +7,7 @@ add_library(swm_core STATIC
   swm/Embedding.cxx
   swm/Extraction.cxx
   swm/Geometry.cxx
+  swm/KeyFile.cxx
   swm/Kirchhoff.cxx
   swm/MeshGraph.cxx
   swm/MSDM2.cxx

@@ -2,10 +2,14 @@
 
 #include "swmVTKBridge.h"
 
+#include "swm/KeyFile.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -194,6 +198,37 @@ void removeWatermarkArrays(vtkPolyData* mesh)
   }
 }
 
+bool resolveKey(
+  const std::string& key, const char* keyFile, std::string& resolved, std::string& error)
+{
+  const bool fromFile = keyFile && *keyFile;
+  if (fromFile && !key.empty())
+  {
+    error = "give the key once, as Key or as KeyFile, not both";
+    return false;
+  }
+  if (!fromFile)
+  {
+    if (key.empty())
+    {
+      error = "no Key or KeyFile was set";
+      return false;
+    }
+    resolved = key;
+    return true;
+  }
+  try
+  {
+    resolved = readKeyFile(keyFile);
+  }
+  catch (const Error& e)
+  {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
 bool reportProgress(vtkAlgorithm* algorithm, double progress)
 {
   algorithm->UpdateProgress(progress);
@@ -202,6 +237,16 @@ bool reportProgress(vtkAlgorithm* algorithm, double progress)
 #else
   return !algorithm->GetAbortExecute();
 #endif
+}
+
+int finishAborted(vtkAlgorithm* algorithm, vtkInformationVector* outputVector, const char* what)
+{
+  vtkWarningWithObjectMacro(algorithm, << what << " was aborted.");
+  for (int port = 0; port < algorithm->GetNumberOfOutputPorts(); ++port)
+  {
+    vtkDataObject::GetData(outputVector, port)->Initialize();
+  }
+  return 1;
 }
 
 } // namespace bridge

@@ -11,6 +11,7 @@
 
 class vtkAlgorithm;
 class vtkFieldData;
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace swm
@@ -50,8 +51,17 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
 /// Removes every array the embedding adds from the mesh's point and field data.
 void removeWatermarkArrays(vtkPolyData* mesh);
 
+/// The key of a filter: `key`, or the content of the file `keyFile` names; exactly one of them
+/// must be given. False with `error` set otherwise.
+bool resolveKey(
+  const std::string& key, const char* keyFile, std::string& resolved, std::string& error);
+
 /// UpdateProgress, then whether the algorithm should go on (CheckAbort where VTK has it).
 bool reportProgress(vtkAlgorithm* algorithm, double progress);
+
+/// Ends a RequestData that the user aborted: a warning that `what` was aborted, every output
+/// emptied, and 1, since an abort is the user's wish, not a failure.
+int finishAborted(vtkAlgorithm* algorithm, vtkInformationVector* outputVector, const char* what);
 
 } // namespace bridge
 } // namespace swm

@@ -7,7 +7,6 @@
 #include "swm/TriangleBVH.h"
 
 #include "vtkDataArray.h"
-#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -121,13 +120,7 @@ int vtkConnectivityResample::RequestData(vtkInformation* vtkNotUsed(request),
   }
   catch (const swm::Aborted&)
   {
-    vtkWarningMacro("Resampling was aborted.");
-    // An abort is the user's wish, not a failure: empty outputs, and no error.
-    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
-    {
-      vtkDataObject::GetData(outputVector, port)->Initialize();
-    }
-    return 1;
+    return swm::bridge::finishAborted(this, outputVector, "Resampling");
   }
   catch (const swm::Error& e)
   {

@@ -8,7 +8,6 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -140,13 +139,7 @@ int vtkMeshAlignPowell::RequestData(vtkInformation* vtkNotUsed(request),
   }
   catch (const swm::Aborted&)
   {
-    vtkWarningMacro("Alignment was aborted.");
-    // An abort is the user's wish, not a failure: empty outputs, and no error.
-    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
-    {
-      vtkDataObject::GetData(outputVector, port)->Initialize();
-    }
-    return 1;
+    return swm::bridge::finishAborted(this, outputVector, "Alignment");
   }
   catch (const swm::Error& e)
   {

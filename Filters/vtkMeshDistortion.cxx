@@ -144,13 +144,7 @@ int vtkMeshDistortion::RequestData(vtkInformation* vtkNotUsed(request),
   }
   catch (const swm::Aborted&)
   {
-    vtkWarningMacro("The measurement was aborted.");
-    // An abort is the user's wish, not a failure: empty outputs, and no error.
-    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
-    {
-      vtkDataObject::GetData(outputVector, port)->Initialize();
-    }
-    return 1;
+    return swm::bridge::finishAborted(this, outputVector, "The measurement");
   }
   catch (const swm::Error& e)
   {

@@ -4,10 +4,10 @@
 #include "swmVTKBridge.h"
 
 #include "swm/Embedding.h"
+#include "swm/KeyFile.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -67,6 +67,7 @@ vtkSpectralWatermarkEmbed::~vtkSpectralWatermarkEmbed()
 {
   std::fill(this->Key.begin(), this->Key.end(), '\0');
   this->SetMessage(nullptr);
+  this->SetKeyFile(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -95,10 +96,14 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Missing input or output mesh.");
     return 0;
   }
-  if (this->Key.empty())
+  swm::SecretKey key;
   {
-    vtkErrorMacro("Cannot embed: no Key was set.");
-    return 0;
+    std::string keyError;
+    if (!swm::bridge::resolveKey(this->Key, this->KeyFile, key.value, keyError))
+    {
+      vtkErrorMacro("Cannot embed: " << keyError << ".");
+      return 0;
+    }
   }
   if (!this->Message || !*this->Message)
   {
@@ -131,7 +136,7 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   try
   {
     const swm::Bits message = swm::parseMessage(this->Message);
-    const swm::ChipSequence chips(this->Key);
+    const swm::ChipSequence chips(key.value);
     const swm::MeshGraph graph =
       swm::MeshGraph::fromPolygons(points, swm::bridge::getPolygons(input));
     const std::vector<std::vector<swm::Index>> patchVertices =
@@ -153,13 +158,7 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   }
   catch (const swm::Aborted&)
   {
-    vtkWarningMacro("Embedding was aborted.");
-    // An abort is the user's wish, not a failure: empty outputs, and no error.
-    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
-    {
-      vtkDataObject::GetData(outputVector, port)->Initialize();
-    }
-    return 1;
+    return swm::bridge::finishAborted(this, outputVector, "Embedding");
   }
   catch (const swm::Error& e)
   {
@@ -206,6 +205,7 @@ void vtkSpectralWatermarkEmbed::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Key: " << (this->Key.empty() ? "(none)" : "(set, not shown)") << "\n";
+  os << indent << "KeyFile: " << (this->KeyFile ? this->KeyFile : "(none)") << "\n";
   os << indent << "Message: " << (this->Message ? this->Message : "(none)") << "\n";
   os << indent << "ChipRate: " << this->ChipRate << "\n";
   os << indent << "Strength: " << this->Strength << "\n";

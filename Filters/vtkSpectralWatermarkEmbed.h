@@ -39,8 +39,13 @@
 class SPECTRALWATERMARKFILTERS_EXPORT vtkSpectralWatermarkEmbed : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation and type information.
+   */
   static vtkSpectralWatermarkEmbed* New();
   vtkTypeMacro(vtkSpectralWatermarkEmbed, vtkPolyDataAlgorithm);
+  ///@}
   /// Prints the parameters; the key is never printed.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
@@ -51,6 +56,16 @@ public:
    */
   void SetKey(const char* key);
   const char* GetKey() const { return this->Key.c_str(); }
+  ///@}
+
+  ///@{
+  /**
+   * A file that holds the key, instead of Key: its bytes, less one trailing newline. ParaView's
+   * Python traces and saved states then record only the file's name, never the key. Give Key or
+   * KeyFile, not both. The file is read when the filter runs.
+   */
+  vtkSetStringMacro(KeyFile);
+  vtkGetStringMacro(KeyFile);
   ///@}
 
   ///@{
@@ -102,15 +117,25 @@ protected:
   vtkSpectralWatermarkEmbed();
   ~vtkSpectralWatermarkEmbed() override;
 
+  /**
+   * Embeds Message with Key in every patch (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods. The key is overwritten with zeros when it is
+   * replaced and when the filter is destroyed.
+   */
   std::string Key;
+  char* KeyFile = nullptr;
   char* Message = nullptr;
   int ChipRate = 3;
   double Strength = 0.001;
   int BandStart = 1;
   int NumberOfThreads = 0;
+  ///@}
 
 private:
   vtkSpectralWatermarkEmbed(const vtkSpectralWatermarkEmbed&) = delete;

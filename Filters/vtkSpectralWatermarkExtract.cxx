@@ -5,6 +5,7 @@
 #include "vtkConnectivityResample.h"
 
 #include "swm/Extraction.h"
+#include "swm/KeyFile.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -112,6 +113,7 @@ vtkSpectralWatermarkExtract::~vtkSpectralWatermarkExtract()
 {
   std::fill(this->Key.begin(), this->Key.end(), '\0');
   this->SetExpectedMessage(nullptr);
+  this->SetKeyFile(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -166,10 +168,14 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
     vtkErrorMacro("Cannot extract: it needs a reference on port 0 and a suspect on port 1.");
     return 0;
   }
-  if (this->Key.empty())
+  swm::SecretKey key;
   {
-    vtkErrorMacro("Cannot extract: no Key was set.");
-    return 0;
+    std::string keyError;
+    if (!swm::bridge::resolveKey(this->Key, this->KeyFile, key.value, keyError))
+    {
+      vtkErrorMacro("Cannot extract: " << keyError << ".");
+      return 0;
+    }
   }
   swm::Bits expected;
   if (this->ExpectedMessage && *this->ExpectedMessage)
@@ -273,18 +279,12 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
       cache.removeShapeResponse = this->RemoveShapeResponse;
     }
     result = swm::correlateWatermark(
-      cache.residual, swm::ChipSequence(this->Key), info.layout, this->FalseAlarmThreshold);
+      cache.residual, swm::ChipSequence(key.value), info.layout, this->FalseAlarmThreshold);
   }
   catch (const swm::Aborted&)
   {
     this->Cached->forgetResidual();
-    vtkWarningMacro("Extraction was aborted.");
-    // An abort is the user's wish, not a failure: empty outputs, and no error.
-    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
-    {
-      vtkDataObject::GetData(outputVector, port)->Initialize();
-    }
-    return 1;
+    return swm::bridge::finishAborted(this, outputVector, "Extraction");
   }
   catch (const swm::Error& e)
   {
@@ -352,6 +352,7 @@ void vtkSpectralWatermarkExtract::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Key: " << (this->Key.empty() ? "(none)" : "(set, not shown)") << "\n";
+  os << indent << "KeyFile: " << (this->KeyFile ? this->KeyFile : "(none)") << "\n";
   os << indent << "ExpectedMessage: " << (this->ExpectedMessage ? this->ExpectedMessage : "(none)")
      << "\n";
   os << indent << "RemoveShapeResponse: " << (this->RemoveShapeResponse ? "On" : "Off") << "\n";

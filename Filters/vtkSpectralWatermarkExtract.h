@@ -45,8 +45,13 @@ class vtkTable;
 class SPECTRALWATERMARKFILTERS_EXPORT vtkSpectralWatermarkExtract : public vtkPolyDataAlgorithm
 {
 public:
+  ///@{
+  /**
+   * Standard methods for instantiation and type information.
+   */
   static vtkSpectralWatermarkExtract* New();
   vtkTypeMacro(vtkSpectralWatermarkExtract, vtkPolyDataAlgorithm);
+  ///@}
   /// Prints the parameters; the key is never printed.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
@@ -71,6 +76,16 @@ public:
    */
   void SetKey(const char* key);
   const char* GetKey() const { return this->Key.c_str(); }
+  ///@}
+
+  ///@{
+  /**
+   * A file that holds the key, instead of Key: its bytes, less one trailing newline. ParaView's
+   * Python traces and saved states then record only the file's name, never the key. Give Key or
+   * KeyFile, not both. The file is read when the filter runs.
+   */
+  vtkSetStringMacro(KeyFile);
+  vtkGetStringMacro(KeyFile);
   ///@}
 
   ///@{
@@ -116,16 +131,33 @@ protected:
   vtkSpectralWatermarkExtract();
   ~vtkSpectralWatermarkExtract() override;
 
+  /**
+   * Both ports take vtkPolyData. Port 1 is optional to the pipeline, so that a GUI can connect
+   * the ports one at a time; RequestData reports a missing input.
+   */
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Output port 0 is vtkPolyData, output port 1 a vtkTable.
+   */
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  /**
+   * Reads the suspect's watermark against the reference (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  ///@{
+  /**
+   * The parameters; see their Set and Get methods. The key is overwritten with zeros when it is
+   * replaced and when the filter is destroyed.
+   */
   std::string Key;
+  char* KeyFile = nullptr;
   char* ExpectedMessage = nullptr;
   double FalseAlarmThreshold = 1e-6;
   bool RemoveShapeResponse = true;
   int NumberOfThreads = 0;
+  ///@}
 
 private:
   vtkSpectralWatermarkExtract(const vtkSpectralWatermarkExtract&) = delete;

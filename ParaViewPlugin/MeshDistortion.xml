@@ -52,6 +52,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Watermarking"/>
+        <View type="SpreadSheetView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

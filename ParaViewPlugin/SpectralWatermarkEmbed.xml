@@ -34,7 +34,19 @@
                             default_values="">
         <Documentation>
           The secret key, any non-empty text. Extraction needs the same key; without it the
-          watermark can be neither read nor forged.
+          watermark can be neither read nor forged. ParaView records this field in Python
+          traces and saved states: to keep the key out of them, leave it empty and give a Key
+          File instead.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="KeyFile"
+                            command="SetKeyFile"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>
+          A file that holds the key, instead of Key: its bytes, less one trailing newline.
+          Traces and states then record only the file's name. Give Key or Key File, not both.
         </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="Message"
@@ -85,6 +97,7 @@
       </IntVectorProperty>
       <PropertyGroup label="Watermark">
         <Property name="Key"/>
+        <Property name="KeyFile"/>
         <Property name="Message"/>
         <Property name="ChipRate"/>
         <Property name="Strength"/>

@@ -45,7 +45,21 @@
         <Documentation>The mesh to examine, with the reference's points and cells.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Key" command="SetKey" number_of_elements="1" default_values="">
-        <Documentation>The secret key the watermark was embedded with.</Documentation>
+        <Documentation>
+          The secret key the watermark was embedded with. ParaView records this field in Python
+          traces and saved states: to keep the key out of them, leave it empty and give a Key
+          File instead.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="KeyFile"
+                            command="SetKeyFile"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>
+          A file that holds the key, instead of Key: its bytes, less one trailing newline.
+          Traces and states then record only the file's name. Give Key or Key File, not both.
+        </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="ExpectedMessage"
                             command="SetExpectedMessage"
@@ -85,6 +99,8 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Watermarking"/>
+        <!-- The bit table opens in a spreadsheet beside the coloured suspect. -->
+        <View type="SpreadSheetView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <set>
+#include <utility>
 
 namespace
 {
@@ -217,4 +218,54 @@ TEST(SpectralWatermarkEmbed, BadParametersAreClearErrors)
   filter->Update();
   EXPECT_NE(catcher.errors().find("vtkWatermarkPatchFilter"), std::string::npos)
     << catcher.errors();
+}
+
+TEST(SpectralWatermarkEmbed, KeyFileGivesTheWatermarkOfItsKey)
+{
+  namespace fs = std::filesystem;
+  vtkSmartPointer<vtkPolyData> bunny =
+    swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
+  const Embedded withKey = embed(bunny, 500, "file key", "0x1234", 4, 0.001);
+  ASSERT_EQ(withKey.errors, "");
+  const fs::path folder = fs::temp_directory_path() / "swm-embed-keyfile";
+  fs::create_directories(folder);
+  const std::string keyFile = (folder / "watermark.key").string();
+  std::ofstream(keyFile) << "file key\n";
+
+  const auto embedWithFile = [&](const char* key, const std::string& file)
+  {
+    auto filter = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
+    filter->SetInputData(withKey.patched);
+    filter->SetKey(key);
+    filter->SetKeyFile(file.c_str());
+    filter->SetMessage("0x1234");
+    filter->SetChipRate(4);
+    filter->SetStrength(0.001);
+    swmtest::MessageCatcher catcher(filter);
+    filter->Update();
+    return std::make_pair(catcher.errors(), vtkSmartPointer<vtkPolyData>(filter->GetOutput(0)));
+  };
+  const auto fromFile = embedWithFile("", keyFile);
+  ASSERT_EQ(fromFile.first, "");
+  EXPECT_EQ(swmtest::rmsPointDistance(fromFile.second, withKey.watermarked), 0.0);
+
+  auto filter = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
+  filter->SetReferenceData(withKey.reference);
+  filter->SetSuspectData(fromFile.second);
+  filter->SetKeyFile(keyFile.c_str());
+  swmtest::MessageCatcher catcher(filter);
+  filter->Update();
+  const swmtest::Extracted found = swmtest::readExtraction(filter, catcher);
+  EXPECT_EQ(found.errors, "");
+  EXPECT_EQ(found.message, "0x1234");
+  EXPECT_TRUE(found.detected);
+
+  EXPECT_NE(embedWithFile("file key", keyFile).first.find("not both"), std::string::npos);
+  const auto missing = embedWithFile("", (folder / "absent.key").string());
+  EXPECT_NE(missing.first.find("cannot read the key file"), std::string::npos) << missing.first;
+  EXPECT_EQ(missing.second->GetNumberOfPoints(), 0);
+  std::ofstream((folder / "empty.key").string()).close();
+  EXPECT_NE(
+    embedWithFile("", (folder / "empty.key").string()).first.find("is empty"), std::string::npos);
+  fs::remove_all(folder);
 }

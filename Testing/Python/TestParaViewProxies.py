@@ -111,3 +111,48 @@ metrics = servermanager.Fetch(distortion, idx=1)
 assert metrics.IsA("vtkTable") and metrics.GetColumnByName("Metric") is not None
 print("Mesh Distortion: MRMS %.5f%% of the diagonal, MSDM2 %.4f; remeshing gave %d vertices"
       % (100 * mrms, msdm2, count))
+
+# The bit table opens in a spreadsheet, and the suspect is coloured by its residual.
+controller = servermanager.vtkSMParaViewPipelineControllerWithRendering()
+assert controller.GetPreferredViewType(extract2.SMProxy, 1) == "SpreadSheetView"
+assert controller.GetPreferredViewType(distortion.SMProxy, 1) == "SpreadSheetView"
+view = CreateRenderView()
+display = Show(OutputPort(extract2, 0), view)
+assert list(display.ColorArrayName) == ["POINTS", "WatermarkResidual"], display.ColorArrayName
+print("the bit table's view is a spreadsheet; the suspect is coloured by WatermarkResidual")
+
+# A key file keeps the key out of the Python trace and of a saved state.
+import tempfile  # noqa: E402
+
+folder = tempfile.mkdtemp(prefix="swm-pv-")
+key_file = os.path.join(folder, "watermark.key")
+with open(key_file, "w") as f:
+    f.write("pvpython key\n")
+from paraview import smtrace  # noqa: E402
+
+smtrace.start_trace()
+from_file = SpectralWatermarkExtract(Reference=OutputPort(embed, 1), Suspect=resampled)
+from_file.KeyFile = key_file
+from_file.ExpectedMessage = "0xc0ffee"
+from_file.UpdatePipeline()
+trace = smtrace.stop_trace()
+fields = servermanager.Fetch(from_file, idx=0).GetFieldData()
+assert fields.GetArray("BitErrors").GetValue(0) == 0
+state = os.path.join(folder, "state.pvsm")
+# Every proxy that still holds the key in its Key field moves to the file.
+Delete(extract)
+Delete(extract2)
+embed.Key = ""
+embed.KeyFile = key_file
+SaveState(state)
+with open(state) as f:
+    saved = f.read()
+assert "KeyFile" in trace and "pvpython key" not in trace, trace
+assert key_file in saved and "pvpython key" not in saved
+from_file.KeyFile = os.path.join(folder, "absent.key")
+try:
+    from_file.UpdatePipeline()
+except RuntimeError:
+    pass
+assert servermanager.Fetch(from_file, idx=0).GetNumberOfPoints() == 0
+print("with a key file, neither the trace nor the saved state holds the key")

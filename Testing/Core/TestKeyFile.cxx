@@ -1,0 +1,67 @@
+#include "swm/KeyFile.h"
+#include "swm/Types.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace
+{
+
+namespace fs = std::filesystem;
+
+std::string writeFile(const fs::path& path, const std::string& bytes)
+{
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path.string();
+}
+
+std::string errorOf(const std::string& path)
+{
+  try
+  {
+    swm::readKeyFile(path);
+  }
+  catch (const swm::Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(KeyFile, OneTrailingNewlineIsDropped)
+{
+  const fs::path folder = fs::temp_directory_path() / "swm-keyfile-test";
+  fs::create_directories(folder);
+  EXPECT_EQ(swm::readKeyFile(writeFile(folder / "lf", "secret\n")), "secret");
+  EXPECT_EQ(swm::readKeyFile(writeFile(folder / "crlf", "secret\r\n")), "secret");
+  EXPECT_EQ(swm::readKeyFile(writeFile(folder / "bare", "secret")), "secret");
+  // Only one newline goes: the rest is part of the key, bytes included.
+  EXPECT_EQ(swm::readKeyFile(writeFile(folder / "two", "a b\n\n")), "a b\n");
+  EXPECT_EQ(
+    swm::readKeyFile(writeFile(folder / "binary", std::string("k\0y", 3))), std::string("k\0y", 3));
+  fs::remove_all(folder);
+}
+
+TEST(KeyFile, UnreadableOrEmptyFilesAreClearErrors)
+{
+  const fs::path folder = fs::temp_directory_path() / "swm-keyfile-errors";
+  fs::create_directories(folder);
+  EXPECT_NE(errorOf(writeFile(folder / "empty", "")).find("is empty"), std::string::npos);
+  EXPECT_NE(errorOf(writeFile(folder / "newline", "\n")).find("is empty"), std::string::npos);
+  EXPECT_NE(
+    errorOf((folder / "absent").string()).find("cannot read the key file"), std::string::npos);
+  EXPECT_NE(errorOf(folder.string()).find("is a folder"), std::string::npos);
+  fs::remove_all(folder);
+}
+
+TEST(KeyFile, WipeOverwritesEveryCharacter)
+{
+  std::string secret = "do not keep me";
+  swm::wipe(secret);
+  EXPECT_EQ(secret, std::string(14, '\0'));
+}
