@@ -3,15 +3,18 @@ the image it wrote with a baseline, if asked.
 
     RunWithXvfb.py [--compare IMAGE BASELINE THRESHOLD] [--expect FILE TEXT] -- COMMAND ...
 
-The display gets GLX and is not reset between clients, which Mesa's software GLX needs. The
+The display gets GLX and is not reset between clients, which Mesa's software GLX needs;
+ParaView gets settings of its own, with the welcome dialog off. The
 exit status is the command's, or 1 when the image differs from the baseline by more than
 THRESHOLD (vtkImageDifference's thresholded error, as VTK's regression tests use), or when
 FILE does not hold TEXT (for the GUI, whose scripts cannot set its exit status).
 """
 
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -60,6 +63,7 @@ def main():
     if args and args[0] == "--":
         args = args[1:]
     number = free_display()
+    settings = None
     server = subprocess.Popen(["Xvfb", ":%d" % number, "-screen", "0", "1280x1024x24",
                                "+extension", "GLX", "+render", "-noreset", "-nolisten", "tcp"],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -68,11 +72,19 @@ def main():
             if os.path.exists("/tmp/.X11-unix/X%d" % number):
                 break
             time.sleep(0.1)
-        environment = dict(os.environ, DISPLAY=":%d" % number)
-        status = subprocess.run(args, env=environment).returncode
+        # ParaView's settings in a folder of their own: the user's are neither read nor
+        # changed, and the welcome dialog, which would wait for a click, stays closed.
+        settings = tempfile.mkdtemp(prefix="swm-paraview-settings-")
+        os.makedirs(os.path.join(settings, "ParaView"))
+        with open(os.path.join(settings, "ParaView", "ParaView5.11.0.ini"), "w") as f:
+            f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+        environment = dict(os.environ, DISPLAY=":%d" % number, XDG_CONFIG_HOME=settings)
+        status = subprocess.run(args, env=environment, timeout=900).returncode
     finally:
         server.terminate()
         server.wait()
+        if settings:
+            shutil.rmtree(settings, ignore_errors=True)
     if status == 0 and expect:
         found = open(expect[0]).read().strip() if os.path.exists(expect[0]) else "(no file)"
         print("%s holds %r; expected %r" % (expect[0], found, expect[1]))
