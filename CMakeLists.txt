@@ -85,9 +85,14 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
     PROVIDES_PLUGINS  swm_plugins
     ENABLE_BY_DEFAULT ON)
+  # ParaView's own layout: with the prefix /usr the plugin lands beside Debian's ParaView
+  # plugins; elsewhere PV_PLUGIN_PATH names the folder.
+  set(SWM_PLUGIN_DESTINATION
+    "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    CACHE STRING "Where the ParaView plugin goes, relative to the build and install prefixes")
   paraview_plugin_build(
     RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
-    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_DESTINATION "${SWM_PLUGIN_DESTINATION}"
     PLUGINS             ${swm_plugins})
 endif ()
 

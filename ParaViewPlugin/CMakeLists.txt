@@ -10,3 +10,10 @@ paraview_add_plugin(SpectralWatermark
     SpectralWatermarkEmbed.xml
     SpectralWatermarkExtract.xml
     WatermarkPatchFilter.xml)
+
+# ParaView assumes the plugin sits one folder below the libraries; ours is in ParaView's own
+# layout (lib/paraview-X.Y/plugins/SpectralWatermark), so the installed plugin is told where
+# the module's library is.
+file(RELATIVE_PATH swm_plugin_to_lib
+  "/${SWM_PLUGIN_DESTINATION}/SpectralWatermark" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(SpectralWatermark PROPERTIES INSTALL_RPATH "$ORIGIN/${swm_plugin_to_lib}")

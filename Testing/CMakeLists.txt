@@ -1,5 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The wrapping finds the Python that VTK was built with; without it, any Python runs the
+# script tests.
+if (NOT Python3_EXECUTABLE)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif ()
 
 set(SWM_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 set(SWM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
@@ -12,6 +17,7 @@ add_executable(swmCoreTests
   Core/TestDijkstra.cxx
   Core/TestEmbedding.cxx
   Core/TestExtraction.cxx
+  Core/TestKeyFile.cxx
   Core/TestMeshGraph.cxx
   Core/TestMessage.cxx
   Core/TestMSDM2.cxx
@@ -66,6 +72,10 @@ gtest_discover_tests(swmFilterTests
 
 add_subdirectory(Python)
 add_subdirectory(CommandLine)
+if (SWM_WRAP_PYTHON)
+  add_subdirectory(Install)
+endif ()
+add_subdirectory(Docs)
 if (SWM_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_subdirectory(Fuzz)
 endif ()

@@ -38,6 +38,8 @@ packages=(
   libeigen3-dev libspectra-dev libboost-dev libnlopt-cxx-dev libsodium-dev
   # the command-line program and the tests
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev xvfb xauth
+  # the check that every public class is documented, and the plain-VTK build's chroot
+  doxygen debootstrap
   # the plots of the benchmark report
   python3-matplotlib
 )

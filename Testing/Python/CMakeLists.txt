@@ -1,3 +1,14 @@
+# The documented chip derivation, written out independently, gives the C++ test vector.
+add_test(NAME python.chip-derivation
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestChipDerivation.py"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Core/TestChipSequence.cxx")
+set_tests_properties(python.chip-derivation PROPERTIES LABELS "python;core")
+
+# Everything below imports the wrapped package.
+if (NOT SWM_WRAP_PYTHON)
+  return ()
+endif ()
+
 set(swm_pythonpath "${CMAKE_BINARY_DIR}/${SWM_PYTHON_DESTINATION}")
 
 # The wrapped classes import in Debian's own Python.
@@ -15,11 +26,6 @@ set_tests_properties(python.pipeline-functions PROPERTIES
   ENVIRONMENT "PYTHONPATH=${swm_pythonpath}"
   LABELS "python")
 
-# The documented chip derivation, written out independently, gives the C++ test vector.
-add_test(NAME python.chip-derivation
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestChipDerivation.py"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../Core/TestChipSequence.cxx")
-set_tests_properties(python.chip-derivation PROPERTIES LABELS "python;core")
 
 # The ParaView proxies, through the plugin, in pvpython.
 if (SWM_BUILD_PARAVIEW_PLUGIN)
@@ -92,6 +98,27 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
       -- "${SWM_PARAVIEW}" "--script=${PROJECT_SOURCE_DIR}/Testing/GUI/TestParaViewGUI.py" --exit)
   set_tests_properties(gui.pipeline PROPERTIES
     ENVIRONMENT "SWM_PLUGIN=$<TARGET_FILE:SpectralWatermark>;SWM_MESH=${SWM_DATA_DIR}/bunny_libigl_3485v.off;SWM_RESULT=${swm_gui_result};PYTHONPATH=${swm_pythonpath}"
+    LABELS "gui;paraview"
+    TIMEOUT 600)
+endif ()
+
+# The demo state: pvpython opens it from the project's root and from elsewhere; the GUI opens
+# it from the root with the plugin autoloaded through PV_PLUGIN_PATH, as the README says.
+if (SWM_BUILD_PARAVIEW_PLUGIN)
+  set(swm_demo_state "${PROJECT_SOURCE_DIR}/Wrapping/ParaView/watermark_demo.pvsm")
+  add_test(NAME paraview.demo-state
+    COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestDemoState.py"
+      "$<TARGET_FILE:SpectralWatermark>" "${swm_demo_state}" "${SWM_DATA_DIR}")
+  set_tests_properties(paraview.demo-state PROPERTIES LABELS "paraview;examples")
+  set(swm_state_result "${CMAKE_CURRENT_BINARY_DIR}/gui_demo_state.txt")
+  add_test(NAME gui.demo-state
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithXvfb.py"
+      --expect "${swm_state_result}" "0xc0ffee 0 1 2 views"
+      -- "${SWM_PARAVIEW}" "--script=${PROJECT_SOURCE_DIR}/Testing/GUI/TestDemoStateGUI.py" --exit)
+  set_tests_properties(gui.demo-state PROPERTIES
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:SpectralWatermark>;SWM_STATE=Wrapping/ParaView/watermark_demo.pvsm;SWM_RESULT=${swm_state_result}"
     LABELS "gui;paraview"
     TIMEOUT 600)
 endif ()

@@ -1,7 +1,18 @@
 # The spectralwatermark Python package: the wrapped VTK module plus pure-Python helpers.
-vtk_module_python_default_destination(swm_python_destination)
-set(SWM_PYTHON_DESTINATION "${swm_python_destination}" CACHE INTERNAL
+vtk_module_python_default_destination(swm_python_default_destination)
+# Debian's Python reads <prefix>/lib/python3.X/dist-packages, never site-packages.
+execute_process(
+  COMMAND "${Python3_EXECUTABLE}" -c
+    "import sys; print(any(p.endswith('dist-packages') for p in sys.path))"
+  OUTPUT_VARIABLE swm_python_uses_dist_packages
+  OUTPUT_STRIP_TRAILING_WHITESPACE)
+if (swm_python_uses_dist_packages STREQUAL "True")
+  string(REPLACE "site-packages" "dist-packages"
+    swm_python_default_destination "${swm_python_default_destination}")
+endif ()
+set(SWM_PYTHON_DESTINATION "${swm_python_default_destination}" CACHE STRING
   "Where the spectralwatermark package goes, relative to the build and install prefixes")
+set(swm_python_destination "${SWM_PYTHON_DESTINATION}")
 
 vtk_module_wrap_python(
   MODULES             SpectralWatermark::Filters

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Builds the VTK module, the command-line program and the tests against Debian's plain VTK 9.1
+# (libvtk9-dev), without ParaView, and runs the core, filter and CLI tests.
+#
+#   Utilities/plain-vtk.sh [--root DIR]
+#
+# libvtk9-dev and ParaView cannot be installed on one machine, so this happens in a Debian
+# bookworm chroot made with debootstrap. The chroot, with its packages, is kept in DIR
+# (default /var/cache/spectralwatermark/bookworm-vtk9) and reused by later runs; the sources
+# are copied in fresh each time. Run as root.
+set -euo pipefail
+
+root=/var/cache/spectralwatermark/bookworm-vtk9
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --root) root="$2"; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) echo "plain-vtk.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+if [ "$(id -u)" -ne 0 ]; then
+  echo "plain-vtk.sh: needs root (debootstrap and chroot)" >&2
+  exit 1
+fi
+
+cd "$(dirname "$0")/.."
+source_dir=$PWD
+start=$(date +%s)
+
+packages=(
+  build-essential cmake pkg-config python3
+  libvtk9-dev
+  libeigen3-dev libspectra-dev libboost-dev libnlopt-cxx-dev libsodium-dev libexpat1-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev
+)
+
+# The mirror this machine's apt uses, so the chroot needs no other network access.
+mirror=$(sed -n 's/^URIs: *\([^ ]*debian\)$/\1/p' /etc/apt/sources.list.d/debian.sources 2>/dev/null \
+  | head -n 1)
+mirror=${mirror:-http://deb.debian.org/debian}
+
+if [ ! -f "$root/.swm-ready" ]; then
+  if ! command -v debootstrap >/dev/null; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends debootstrap
+  fi
+  rm -rf "$root"
+  mkdir -p "$root"
+  echo "Making a bookworm chroot in $root from $mirror"
+  debootstrap --variant=minbase bookworm "$root" "$mirror"
+  touch "$root/.swm-bootstrapped"
+fi
+
+# /proc for the compilers and the tests; unmounted whatever happens.
+mount -t proc proc "$root/proc"
+trap 'umount "$root/proc" 2>/dev/null || true' EXIT
+
+in_root() { chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
+  LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive /bin/bash -c "$1"; }
+
+if [ ! -f "$root/.swm-ready" ]; then
+  in_root "apt-get update && apt-get install -y --no-install-recommends ${packages[*]}"
+  touch "$root/.swm-ready"
+else
+  # A cached chroot from an older list: add what is missing.
+  in_root "dpkg-query -W ${packages[*]} >/dev/null 2>&1 || \
+    (apt-get update && apt-get install -y --no-install-recommends ${packages[*]})"
+fi
+echo "chroot ready in $(( $(date +%s) - start )) s."
+
+# The sources as git sees them (tracked and new files, not what .gitignore names).
+rm -rf "$root/src/swm"
+mkdir -p "$root/src/swm"
+git ls-files -z --cached --others --exclude-standard \
+  | (cd "$source_dir" && tar --null -T - -cf -) | tar -xf - -C "$root/src/swm"
+
+jobs=$(nproc)
+in_root "cd /src/swm && \
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release \
+    -DSWM_BUILD_PARAVIEW_PLUGIN=OFF -DSWM_WRAP_PYTHON=OFF -DSWM_WARNINGS_AS_ERRORS=ON && \
+  cmake --build build -j$jobs && \
+  ctest --test-dir build -L 'core|filters|cli' -j$jobs --output-on-failure"
+
+echo "plain VTK build and tests done in $(( $(date +%s) - start )) s."
