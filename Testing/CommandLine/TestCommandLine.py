@@ -364,6 +364,88 @@ class CommandLine(unittest.TestCase):
                 self.assertNotIn("Segmentation", result.stderr, where)
                 self.assertEqual(os.listdir(results), [], where + " left a file")
 
+    def unusual_inputs(self):
+        """Usable meshes that are not tidy: extreme scales, duplicates, many components."""
+        with open(BUNNY) as f:
+            lines = [l for l in f.read().split("\n") if l.strip() and not l.startswith("#")]
+        vertex_count, face_count = map(int, lines[1].split()[:2])
+        vertices = [list(map(float, l.split())) for l in lines[2:2 + vertex_count]]
+        faces = [list(map(int, l.split()))[1:] for l in lines[2 + vertex_count:][:face_count]]
+
+        def off(points, polygons):
+            text = ["OFF", "%d %d 0" % (len(points), len(polygons))]
+            text += ["%.17g %.17g %.17g" % tuple(p) for p in points]
+            text += ["3 %d %d %d" % tuple(f) for f in polygons]
+            return "\n".join(text) + "\n"
+
+        # Every 50th triangle gets its own copies of its corners: duplicate vertices, small
+        # holes in the bunny and 70 separate triangles.
+        split_points, split_faces = list(vertices), []
+        for i, face in enumerate(faces):
+            if i % 50:
+                split_faces.append(face)
+            else:
+                split_faces.append([len(split_points) + k for k in range(3)])
+                split_points += [vertices[j] for j in face]
+        # 300 tiny tetrahedra beside the bunny.
+        crowd_points, crowd_faces = list(vertices), list(faces)
+        for k in range(300):
+            x, y, s, b = 0.3 + 0.01 * (k % 20), 0.01 * (k // 20), 0.003, len(crowd_points)
+            crowd_points += [[x, y, 0], [x + s, y, 0], [x, y + s, 0], [x, y, s]]
+            crowd_faces += [[b, b + 2, b + 1], [b, b + 1, b + 3], [b, b + 3, b + 2],
+                            [b + 1, b + 2, b + 3]]
+        meshes = {
+            "scaled_1e30.off": off([[c * 1e30 for c in p] for p in vertices], faces),
+            "scaled_1e-30.off": off([[c * 1e-30 for c in p] for p in vertices], faces),
+            "duplicate_faces.off": off(vertices, faces + faces[::7]),
+            "duplicate_vertices.off": off(split_points, split_faces),
+            "many_components.off": off(crowd_points, crowd_faces),
+        }
+        paths = {}
+        for name, text in meshes.items():
+            paths[name] = self.path(name)
+            with open(paths[name], "w") as f:
+                f.write(text)
+        # The bundled cows: one pinched (non-manifold) vertex, one pair of coincident vertices.
+        paths["pinched_cow.obj"] = os.path.join(DATA, "cow.obj")
+        paths["coincident_vertices_cow.off"] = os.path.join(DATA, "cow_libigl_2762v.off")
+        return paths
+
+    def test_unusual_but_usable_inputs_work_in_every_subcommand(self):
+        for name, mesh in sorted(self.unusual_inputs().items()):
+            stem = os.path.join(self.folder, os.path.splitext(name)[0])
+            marked, ref = stem + "_w.ply", stem + "_ref.vtp"
+            embed = run("embed", mesh, marked, "--reference", ref, "--key", "k",
+                        "--message", "0xbeef", "--patch-size", "1000")
+            self.assertEqual(embed.returncode, 0, name + ": " + embed.stderr)
+            attacked = stem + "_noisy.ply"
+            attack = run("attack", marked, attacked, "--type", "noise", "--amplitude", "0.0005")
+            self.assertEqual(attack.returncode, 0, name + ": " + attack.stderr)
+            metrics = run("metrics", mesh, marked, "--json")
+            self.assertEqual(metrics.returncode, 0, name + ": " + metrics.stderr)
+            self.assertLess(json.loads(metrics.stdout)["mrms"], 1e-3, name)
+            found = run("extract", attacked, "--reference", ref, "--key", "k",
+                        "--expect", "0xbeef", "--json")
+            self.assertEqual(found.returncode, 0, name + ": " + found.stderr)
+            report = json.loads(found.stdout)
+            self.assertEqual(report["bit_errors"], 0, name)
+            self.assertTrue(report["detected"], name)
+
+    def test_unwritable_outputs_fail_cleanly(self):
+        blocker = self.path("a_file")
+        open(blocker, "w").close()
+        for target in (os.path.join(blocker, "out.ply"), self.path("no/such/folder/out.ply")):
+            for arguments in (["embed", BUNNY, target, "--reference", self.path("r.vtp"),
+                               "--key", "k", "--message", "0xf"],
+                              ["embed", BUNNY, self.path("w.ply"), "--reference",
+                               target.replace(".ply", ".vtp"), "--key", "k", "--message", "0xf"],
+                              ["attack", BUNNY, target, "--type", "noise"],
+                              ["patches", BUNNY, target.replace(".ply", ".vtp")]):
+                result = run(*arguments)
+                self.assertEqual(result.returncode, 1, arguments)
+                self.assertIn("out.", result.stderr, arguments)
+                self.assertEqual(sorted(os.listdir(self.folder)), ["a_file"], arguments)
+
     def test_demo_runs_on_the_bundled_bunny(self):
         result = run("demo", "--out", self.folder)
         self.assertEqual(result.returncode, 0, result.stderr)
@@ -378,4 +460,4 @@ class CommandLine(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=[sys.argv[0]], verbosity=2)
+    unittest.main(argv=[sys.argv[0]] + sys.argv[3:], verbosity=2)
