@@ -1,6 +1,6 @@
 """Watermark a mesh, attack it, and read the watermark back, in plain Python.
 
-    PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 \\
+    PYTHONPATH=build/lib/python3.11/dist-packages /usr/bin/python3 \\
         examples/embed_and_extract.py Data/bunny_libigl_3485v.off
 
 Works the same in pvpython. Exits non-zero if the message is not read back.
