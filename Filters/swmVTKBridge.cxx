@@ -1,5 +1,7 @@
 #include "swmVTKBridge.h"
 
+#include "swm/Geometry.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -79,6 +81,15 @@ std::string describeMissingPolygons(vtkPolyData* mesh)
     message << "; convert the strips to triangles first, for example with vtkTriangleFilter";
   }
   return message.str();
+}
+
+std::string describeZeroArea(vtkPolyData* mesh, const std::vector<Point3>& points)
+{
+  if (surfaceArea(points, triangulate(getPolygons(mesh))) > 0.0)
+  {
+    return {};
+  }
+  return "its polygons have no area (its points coincide or lie on a line)";
 }
 
 vtkSmartPointer<vtkIdTypeArray> newIdTypeArray(const char* name, const std::vector<Index>& values)

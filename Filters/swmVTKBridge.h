@@ -32,6 +32,10 @@ PolygonList getPolygons(vtkPolyData* mesh);
 /// Why `mesh` has no usable polygons, for an error message; empty when it has some.
 std::string describeMissingPolygons(vtkPolyData* mesh);
 
+/// Why the polygons of `mesh` (with `points`, its finite coordinates) span no surface, for an
+/// error message; empty when their area is positive.
+std::string describeZeroArea(vtkPolyData* mesh, const std::vector<Point3>& points);
+
 /// A vtkIdTypeArray with the given name and values.
 vtkSmartPointer<vtkIdTypeArray> newIdTypeArray(const char* name, const std::vector<Index>& values);
 

@@ -56,10 +56,10 @@ int vtkConnectivityResample::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Cannot resample: the reference: " << error << ".");
     return 0;
   }
-  if (suspect->GetNumberOfPoints() == 0 || suspect->GetNumberOfPolys() == 0)
+  error = swm::bridge::describeMissingPolygons(suspect);
+  if (!error.empty())
   {
-    vtkErrorMacro("Cannot resample: the suspect has no polygons to sample ("
-      << suspect->GetNumberOfPoints() << " points).");
+    vtkErrorMacro("Cannot resample: the suspect: " << error << ".");
     return 0;
   }
   std::vector<swm::Point3> points;
@@ -68,6 +68,16 @@ int vtkConnectivityResample::RequestData(vtkInformation* vtkNotUsed(request),
     !swm::bridge::getFinitePoints(suspect, suspectPoints, error))
   {
     vtkErrorMacro("Cannot resample: " << error << ".");
+    return 0;
+  }
+  // Without area there are no normals to cast along, and nothing to hit.
+  const std::string referenceArea = swm::bridge::describeZeroArea(reference, points);
+  const std::string suspectArea = swm::bridge::describeZeroArea(suspect, suspectPoints);
+  if (!referenceArea.empty() || !suspectArea.empty())
+  {
+    vtkErrorMacro("Cannot resample: the "
+      << (referenceArea.empty() ? "suspect: " + suspectArea : "reference: " + referenceArea)
+      << ".");
     return 0;
   }
 

@@ -148,10 +148,10 @@ int vtkMeshAttack::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Cannot attack the mesh: " << error << ".");
     return 0;
   }
-  if (!(swm::surfaceArea(points, swm::triangulate(swm::bridge::getPolygons(input))) > 0.0))
+  error = swm::bridge::describeZeroArea(input, points);
+  if (!error.empty())
   {
-    vtkErrorMacro("Cannot attack the mesh: its polygons have no area (its points coincide or "
-                  "lie on a line).");
+    vtkErrorMacro("Cannot attack the mesh: " << error << ".");
     return 0;
   }
 

@@ -124,10 +124,13 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   std::vector<swm::Point3> points;
   std::string error;
   swm::bridge::ReferenceInfo patches;
-  if (!swm::bridge::getFinitePoints(input, points, error) ||
-    !swm::bridge::readPatches(input, patches, error))
+  if (swm::bridge::getFinitePoints(input, points, error))
   {
-    vtkErrorMacro("Cannot embed: the input mesh " << error << ".");
+    error = swm::bridge::describeZeroArea(input, points);
+  }
+  if (!error.empty() || !swm::bridge::readPatches(input, patches, error))
+  {
+    vtkErrorMacro("Cannot embed the input mesh: " << error << ".");
     return 0;
   }
 

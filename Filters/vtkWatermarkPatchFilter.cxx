@@ -2,7 +2,6 @@
 
 #include "swmVTKBridge.h"
 
-#include "swm/Geometry.h"
 #include "swm/MeshGraph.h"
 #include "swm/PatchLayout.h"
 
@@ -46,10 +45,10 @@ int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
   const swm::PolygonList polygons = swm::bridge::getPolygons(input);
   // Patches of a mesh with no area would be graph patches of a point or a line: its spectrum
   // exists, but there is no shape to watermark.
-  if (!(swm::surfaceArea(points, swm::triangulate(polygons)) > 0.0))
+  error = swm::bridge::describeZeroArea(input, points);
+  if (!error.empty())
   {
-    vtkErrorMacro("Cannot make patches: the mesh's polygons have no area (its points coincide "
-                  "or lie on a line).");
+    vtkErrorMacro("Cannot make patches: the mesh: " << error << ".");
     return 0;
   }
 

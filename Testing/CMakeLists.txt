@@ -37,6 +37,7 @@ gtest_discover_tests(swmCoreTests
 # Filter-level tests: the VTK classes on the bundled meshes.
 add_executable(swmFilterTests
   Cxx/TestAlignmentPipeline.cxx
+  Cxx/TestBadInputMatrix.cxx
   Cxx/TestMeshAttack.cxx
   Cxx/TestMeshDistortion.cxx
   Cxx/TestMeshFileIO.cxx
