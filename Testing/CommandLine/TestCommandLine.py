@@ -295,8 +295,10 @@ class CommandLine(unittest.TestCase):
         bad = run("extract", attacked, "--reference", ref, "--key", "k", "--initial-transform", "1,2,3")
         self.assertNotEqual(bad.returncode, 0)
 
-    def hostile_inputs(self):
+    def hostile_inputs(self, reference_file):
         """Broken, degenerate and hostile mesh files, by name."""
+        with open(reference_file, "rb") as f:
+            reference = f.read()
         tetra = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
         faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
         with open(BUNNY, "rb") as f:
@@ -324,6 +326,12 @@ class CommandLine(unittest.TestCase):
             "not_a_mesh.ply": b"this is not a mesh at all\n" * 20,
             "truncated.off": bunny[: len(bunny) // 2],
             "truncated.ply": horse[: len(horse) // 2],
+            # OBJ has no counts, so a cut file is a smaller mesh; a face past the vertices and
+            # bytes that are no OBJ are what can be caught.
+            "bad_index.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 99\n",
+            "not_a_mesh.obj": bytes(range(256)) * 40,
+            "truncated.vtp": reference[: len(reference) // 2],
+            "corrupted.vtp": reference[:600] + b"\x00garbage\xff" * 50 + reference[1200:],
             "directory.off": None,
         }
         paths = {}
@@ -340,7 +348,7 @@ class CommandLine(unittest.TestCase):
 
     def test_hostile_inputs_fail_cleanly_in_every_subcommand(self):
         out, ref = self.embedded()
-        inputs = self.hostile_inputs()
+        inputs = self.hostile_inputs(ref)
         results = self.path("results")
         os.mkdir(results)
         commands = {
