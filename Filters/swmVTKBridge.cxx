@@ -17,6 +17,8 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <utility>
 
 namespace swm
 {
@@ -66,11 +68,43 @@ PolygonList getPolygons(vtkPolyData* mesh)
   return polygons;
 }
 
+std::string describeBadCellIndex(vtkPolyData* mesh)
+{
+  const vtkIdType points = mesh->GetNumberOfPoints();
+  const std::pair<vtkCellArray*, const char*> arrays[] = { { mesh->GetVerts(), "vertex" },
+    { mesh->GetLines(), "line" }, { mesh->GetPolys(), "polygon" }, { mesh->GetStrips(), "strip" } };
+  for (const auto& [cells, kind] : arrays)
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= points)
+        {
+          return std::string(kind) + " " + std::to_string(it->GetCurrentCellId()) +
+            " refers to point " + std::to_string(ids[k]) + ", but there are " +
+            std::to_string(points) + " points";
+        }
+      }
+    }
+  }
+  return {};
+}
+
 std::string describeMissingPolygons(vtkPolyData* mesh)
 {
   if (mesh->GetNumberOfPolys() > 0)
   {
-    return {};
+    // Filters reach past their points otherwise; readers and hand-made meshes can hold these.
+    return describeBadCellIndex(mesh);
   }
   std::ostringstream message;
   message << "the mesh has no polygons (it has " << mesh->GetNumberOfPoints() << " points, "

@@ -29,7 +29,12 @@ bool getFinitePoints(vtkPointSet* mesh, std::vector<Point3>& points, std::string
 /// The polygons of `mesh` (its vtkCellArray of polys), in the core's layout.
 PolygonList getPolygons(vtkPolyData* mesh);
 
-/// Why `mesh` has no usable polygons, for an error message; empty when it has some.
+/// The first cell, in any of the four cell arrays, that names a point the mesh does not have,
+/// for an error message; empty when there is none. Some readers pass such indices through.
+std::string describeBadCellIndex(vtkPolyData* mesh);
+
+/// Why `mesh` has no usable polygons (none, or cells naming missing points), for an error
+/// message; empty when it has some.
 std::string describeMissingPolygons(vtkPolyData* mesh);
 
 /// Why the polygons of `mesh` (with `points`, its finite coordinates) span no surface, for an

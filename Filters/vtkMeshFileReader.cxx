@@ -8,7 +8,6 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
@@ -75,39 +74,6 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& extension, const char
     return reader;
   }
   return nullptr;
-}
-
-/// The first cell, in any of the four cell arrays, that names a point the mesh does not have;
-/// empty when there is none. Some readers pass such indices through from the file.
-std::string describeBadCellIndex(vtkPolyData* mesh)
-{
-  const vtkIdType points = mesh->GetNumberOfPoints();
-  const std::pair<vtkCellArray*, const char*> arrays[] = { { mesh->GetVerts(), "vertex" },
-    { mesh->GetLines(), "line" }, { mesh->GetPolys(), "polygon" }, { mesh->GetStrips(), "strip" } };
-  for (const auto& [cells, kind] : arrays)
-  {
-    if (!cells)
-    {
-      continue;
-    }
-    auto it = vtk::TakeSmartPointer(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      it->GetCurrentCell(size, ids);
-      for (vtkIdType k = 0; k < size; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= points)
-        {
-          return std::string(kind) + " " + std::to_string(it->GetCurrentCellId()) +
-            " refers to point " + std::to_string(ids[k]) + ", but there are " +
-            std::to_string(points) + " points";
-        }
-      }
-    }
-  }
-  return {};
 }
 
 } // namespace
@@ -200,7 +166,7 @@ int vtkMeshFileReader::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Cannot read " << this->FileName << ": the file holds no points.");
     return 0;
   }
-  const std::string badIndex = describeBadCellIndex(mesh);
+  const std::string badIndex = swm::bridge::describeBadCellIndex(mesh);
   if (!badIndex.empty())
   {
     vtkErrorMacro("Cannot read " << this->FileName << ": " << badIndex << ".");

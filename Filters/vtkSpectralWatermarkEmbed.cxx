@@ -73,14 +73,15 @@ vtkSpectralWatermarkEmbed::~vtkSpectralWatermarkEmbed()
 //------------------------------------------------------------------------------
 void vtkSpectralWatermarkEmbed::SetKey(const char* key)
 {
-  const std::string wanted = key ? key : "";
-  if (wanted == this->Key)
+  swm::SecretKey wanted; // wiped when it goes, like every copy of the key made here
+  wanted.value = key ? key : "";
+  if (wanted.value == this->Key)
   {
     return;
   }
   // Overwrite the old key before its memory can be reused.
-  std::fill(this->Key.begin(), this->Key.end(), '\0');
-  this->Key = wanted;
+  swm::wipe(this->Key);
+  this->Key = wanted.value;
   this->Modified();
 }
 

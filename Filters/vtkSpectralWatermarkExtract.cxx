@@ -125,13 +125,15 @@ vtkTable* vtkSpectralWatermarkExtract::GetBitTable()
 //------------------------------------------------------------------------------
 void vtkSpectralWatermarkExtract::SetKey(const char* key)
 {
-  const std::string wanted = key ? key : "";
-  if (wanted == this->Key)
+  swm::SecretKey wanted; // wiped when it goes, like every copy of the key made here
+  wanted.value = key ? key : "";
+  if (wanted.value == this->Key)
   {
     return;
   }
-  std::fill(this->Key.begin(), this->Key.end(), '\0');
-  this->Key = wanted;
+  // Overwrite the old key before its memory can be reused.
+  swm::wipe(this->Key);
+  this->Key = wanted.value;
   this->Modified();
 }
 
@@ -191,7 +193,12 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
     }
   }
   swm::bridge::ReferenceInfo info;
-  std::string error;
+  std::string error = swm::bridge::describeMissingPolygons(reference);
+  if (!error.empty())
+  {
+    vtkErrorMacro("Cannot extract: the reference: " << error << ".");
+    return 0;
+  }
   if (!swm::bridge::readReference(reference, info, error))
   {
     vtkErrorMacro("Cannot extract: " << error << ".");

@@ -5,25 +5,44 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <string>
 
 namespace swm
 {
 
 std::string readKeyFile(const std::string& path)
 {
+  namespace fs = std::filesystem;
   std::error_code status;
-  if (std::filesystem::is_directory(path, status))
-  {
-    throw Error("the key file " + path + " is a folder");
-  }
-  std::ifstream file(path, std::ios::binary);
-  if (!file)
+  const fs::file_status type = fs::status(path, status);
+  if (status || !fs::exists(type))
   {
     throw Error("cannot read the key file " + path);
   }
-  std::string key((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad())
+  if (fs::is_directory(type))
+  {
+    throw Error("the key file " + path + " is a folder");
+  }
+  // A device or a pipe could be endless.
+  if (!fs::is_regular_file(type))
+  {
+    throw Error("the key file " + path + " is not a regular file");
+  }
+  const std::uintmax_t size = fs::file_size(path, status);
+  if (status)
+  {
+    throw Error("cannot read the key file " + path);
+  }
+  if (size > MaximumKeyFileSize)
+  {
+    throw Error("the key file " + path + " holds " + std::to_string(size) +
+      " bytes; a key file holds at most " + std::to_string(MaximumKeyFileSize));
+  }
+  std::ifstream file(path, std::ios::binary);
+  // Read at once into a buffer of the final size, so that no partial copy is left unwiped.
+  std::string key(static_cast<std::size_t>(size), '\0');
+  if (!file || !file.read(key.data(), static_cast<std::streamsize>(size)) ||
+    file.gcount() != static_cast<std::streamsize>(size))
   {
     wipe(key);
     throw Error("cannot read the key file " + path);

@@ -56,6 +56,13 @@ TEST(KeyFile, UnreadableOrEmptyFilesAreClearErrors)
   EXPECT_NE(
     errorOf((folder / "absent").string()).find("cannot read the key file"), std::string::npos);
   EXPECT_NE(errorOf(folder.string()).find("is a folder"), std::string::npos);
+  // A device could be endless, and a huge file is no key.
+  EXPECT_NE(errorOf("/dev/zero").find("not a regular file"), std::string::npos);
+  const std::string huge =
+    writeFile(folder / "huge", std::string(swm::MaximumKeyFileSize + 1, 'k'));
+  EXPECT_NE(errorOf(huge).find("at most 65536"), std::string::npos) << errorOf(huge);
+  const std::string largest = writeFile(folder / "largest", std::string(65536, 'k'));
+  EXPECT_EQ(swm::readKeyFile(largest).size(), 65536u);
   fs::remove_all(folder);
 }
 

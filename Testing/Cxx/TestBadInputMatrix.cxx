@@ -17,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTable.h"
 
 #include <array>
 #include <cmath>
@@ -93,6 +94,13 @@ std::vector<BadInput> badInputs()
       { "area", "without extent" } });
   inputs.push_back({ "zero area",
     tetrahedron({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } }), { "area" } });
+  auto pastThePoints = tetrahedron({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } });
+  const vtkIdType badFace[3] = { 0, 1, 9 };
+  pastThePoints->GetPolys()->InsertNextCell(3, badFace);
+  inputs.push_back({ "a polygon past the points", pastThePoints, { "refers to point 9" } });
+  auto noPoints = tetrahedron({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } });
+  noPoints->SetPoints(vtkSmartPointer<vtkPoints>::New());
+  inputs.push_back({ "polygons without points", noPoints, { "but there are 0 points", "empty" } });
   return inputs;
 }
 
@@ -103,6 +111,7 @@ struct Outcome
   vtkIdType outputPoints = 0;
 };
 
+/// Runs the filter; outputPoints counts the points and rows of all its outputs.
 template <typename Filter>
 Outcome run(Filter* filter)
 {
@@ -110,8 +119,18 @@ Outcome run(Filter* filter)
   filter->Update();
   Outcome outcome;
   outcome.errors = catcher.errors();
-  vtkPolyData* output = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0));
-  outcome.outputPoints = output ? output->GetNumberOfPoints() : 0;
+  for (int port = 0; port < filter->GetNumberOfOutputPorts(); ++port)
+  {
+    vtkDataObject* output = filter->GetOutputDataObject(port);
+    if (auto* mesh = vtkPolyData::SafeDownCast(output))
+    {
+      outcome.outputPoints += mesh->GetNumberOfPoints();
+    }
+    if (auto* table = vtkTable::SafeDownCast(output))
+    {
+      outcome.outputPoints += table->GetNumberOfRows();
+    }
+  }
   return outcome;
 }
 
@@ -219,11 +238,11 @@ TEST(BadInputMatrix, EveryFilterRefusesEveryUnusableInputInEverySlot)
       const std::string where = slot + " on " + input.name + ": ";
       EXPECT_NE(outcome.errors, "") << where << "no error";
       EXPECT_EQ(outcome.outputPoints, 0) << where << "an output";
-      // Extraction checks what it needs first: a reference, and the reference's points.
+      // Extraction checks the reference's polygons, then its fields, then the suspect's points.
       std::vector<std::string> explanation = input.explanation;
       if (slot == "extract, reference")
       {
-        explanation = { "not a SpectralWatermark reference" };
+        explanation.push_back("not a SpectralWatermark reference");
       }
       if (slot == "extract, suspect")
       {
@@ -238,5 +257,31 @@ TEST(BadInputMatrix, EveryFilterRefusesEveryUnusableInputInEverySlot)
       ++cases;
     }
   }
-  EXPECT_EQ(cases, 8 * 19);
+  EXPECT_EQ(cases, 10 * 19);
+}
+
+TEST(BadInputMatrix, ExtractRefusesASuspectWithTheReferencesCellsButBadPoints)
+{
+  // The suspect slots above stop at the point count; these get past it.
+  vtkSmartPointer<vtkPolyData> bunny =
+    swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
+  const swmtest::Embedded good = swmtest::embed(bunny, 1000, "matrix key", "0xbeef", 3, 0.002);
+  ASSERT_EQ(good.errors, "");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double bad : { nan, inf })
+  {
+    auto suspect = vtkSmartPointer<vtkPolyData>::New();
+    suspect->DeepCopy(good.watermarked);
+    suspect->GetPoints()->SetPoint(17, 0.0, bad, 0.0);
+    vtkNew<vtkSpectralWatermarkExtract> filter;
+    filter->SetReferenceData(good.reference);
+    filter->SetSuspectData(suspect);
+    filter->SetKey("matrix key");
+    const Outcome outcome = run(filter.Get());
+    EXPECT_NE(outcome.errors.find("point 17 has a coordinate that is not a finite number"),
+      std::string::npos)
+      << outcome.errors;
+    EXPECT_EQ(outcome.outputPoints, 0);
+  }
 }
