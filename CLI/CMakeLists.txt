@@ -27,8 +27,8 @@ target_compile_definitions(spectral-watermark
     SWM_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py")
 target_compile_options(spectral-watermark PRIVATE ${swm_warning_flags})
 # Installed, the program finds the module's library beside it, wherever the prefix is.
-file(RELATIVE_PATH swm_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
-set_target_properties(spectral-watermark PROPERTIES INSTALL_RPATH "$ORIGIN/${swm_bin_to_lib}")
+file(RELATIVE_PATH swm_bin_to_lib "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+set_property(TARGET spectral-watermark APPEND PROPERTY INSTALL_RPATH "$ORIGIN/${swm_bin_to_lib}")
 install(TARGETS spectral-watermark RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(FILES "${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/SpectralWatermark")

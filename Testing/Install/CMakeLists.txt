@@ -1,9 +1,9 @@
 # `cmake --install` into a temporary prefix; the installed program, Python package and plugin
 # then run with no path into this build.
-set(swm_install_test_args
-  "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${SWM_PYTHON_DESTINATION}" "${SWM_PLUGIN_DESTINATION}")
+# Without the plugin there is no plugin folder and no pvpython to try.
+set(swm_install_test_args "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${SWM_PYTHON_DESTINATION}")
 if (SWM_BUILD_PARAVIEW_PLUGIN)
-  list(APPEND swm_install_test_args "${SWM_PVPYTHON}")
+  list(APPEND swm_install_test_args "${SWM_PLUGIN_DESTINATION}" "${SWM_PVPYTHON}")
 endif ()
 add_test(NAME install.prefix
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestInstall.py"

@@ -1,6 +1,6 @@
 """`cmake --install` into a temporary prefix, then everything runs from there alone.
 
-Usage: TestInstall.py CMAKE BUILD_DIR PYTHON_DESTINATION PLUGIN_DESTINATION [PVPYTHON]
+Usage: TestInstall.py CMAKE BUILD_DIR PYTHON_DESTINATION [PLUGIN_DESTINATION PVPYTHON]
 
 The command-line program, the Python package (in /usr/bin/python3 and pvpython) and the
 ParaView plugin (autoloaded through PV_PLUGIN_PATH) must work with no path into the build or
@@ -13,10 +13,12 @@ import subprocess
 import sys
 import tempfile
 
-cmake, build, python_destination, plugin_destination = sys.argv[1:5]
-pvpython = sys.argv[5] if len(sys.argv) > 5 else None
-build = os.path.realpath(build)
-source = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+cmake, build, python_destination = sys.argv[1:4]
+plugin_destination, pvpython = sys.argv[4:6] if len(sys.argv) > 5 else (None, None)
+source_folder = os.path.join(os.path.dirname(__file__), "..", "..")
+# An RPATH may name a folder as configured or as resolved: look for both.
+build_names = {os.path.abspath(build), os.path.realpath(build)}
+source_names = {os.path.abspath(source_folder), os.path.realpath(source_folder)}
 failures = []
 
 
@@ -49,11 +51,14 @@ try:
             path = os.path.join(folder, name)
             if not os.path.islink(path) and open(path, "rb").read(4) == b"\x7fELF":
                 elves.append(path)
-    check(len(elves) >= 4, f"{len(elves)} shared objects and programs installed")
+    # The program, the module's library and the Python extension, and the plugin.
+    expected = 4 if pvpython else 3
+    check(len(elves) >= expected, f"{len(elves)} shared objects and programs installed")
     for path in elves:
         dynamic = run(["readelf", "-d", path]).stdout
         paths = [line for line in dynamic.splitlines() if "RPATH" in line or "RUNPATH" in line]
-        leaks = [line for line in paths if build in line or source in line]
+        leaks = [line for line in paths
+                 if any(name in line for name in build_names | source_names)]
         check(not leaks, f"{os.path.relpath(path, prefix)}: RPATH {paths} names no build path")
 
     # The program, with its bundled data found beside it.

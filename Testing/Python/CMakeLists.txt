@@ -122,3 +122,9 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
     LABELS "gui;paraview"
     TIMEOUT 600)
 endif ()
+
+# RunWithXvfb.py writes ParaView a settings file, which ParaView names after its full version.
+if (SWM_BUILD_PARAVIEW_PLUGIN)
+  set_property(TEST examples.paraview-pipeline gui.pipeline gui.demo-state
+    APPEND PROPERTY ENVIRONMENT "SWM_PARAVIEW_VERSION=${ParaView_VERSION}")
+endif ()

@@ -76,10 +76,13 @@ def main():
         # changed, and the welcome dialog, which would wait for a click, stays closed.
         settings = tempfile.mkdtemp(prefix="swm-paraview-settings-")
         os.makedirs(os.path.join(settings, "ParaView"))
-        with open(os.path.join(settings, "ParaView", "ParaView5.11.0.ini"), "w") as f:
+        # ParaView names the file after its full version; SWM_PARAVIEW_VERSION overrides 5.11.0.
+        version = os.environ.get("SWM_PARAVIEW_VERSION", "5.11.0")
+        with open(os.path.join(settings, "ParaView", "ParaView%s.ini" % version), "w") as f:
             f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
         environment = dict(os.environ, DISPLAY=":%d" % number, XDG_CONFIG_HOME=settings)
-        status = subprocess.run(args, env=environment, timeout=900).returncode
+        # Shorter than the tests' CTest limits, so that Xvfb is always stopped here.
+        status = subprocess.run(args, env=environment, timeout=540).returncode
     finally:
         server.terminate()
         server.wait()
