@@ -24,9 +24,19 @@ if [ "$(id -u)" -ne 0 ]; then
   exit 1
 fi
 
+root=$(realpath -m "$root")
 cd "$(dirname "$0")/.."
 source_dir=$PWD
 start=$(date +%s)
+case "$root/" in
+  "$source_dir"/*) echo "plain-vtk.sh: the chroot cannot be inside the sources ($root)" >&2; exit 2 ;;
+  /) echo "plain-vtk.sh: the chroot cannot be /" >&2; exit 2 ;;
+esac
+
+# One run at a time per chroot: a second would delete the first one's sources.
+mkdir -p "$(dirname "$root")"
+exec 9>"$root.lock"
+flock 9
 
 packages=(
   build-essential cmake pkg-config python3
@@ -40,11 +50,16 @@ mirror=$(sed -n 's/^URIs: *\([^ ]*debian\)$/\1/p' /etc/apt/sources.list.d/debian
   | head -n 1)
 mirror=${mirror:-http://deb.debian.org/debian}
 
-if [ ! -f "$root/.swm-ready" ]; then
+# A /proc left mounted by a killed run goes first, so that nothing below deletes through it.
+if mountpoint -q "$root/proc" 2>/dev/null; then
+  umount "$root/proc" || umount -l "$root/proc"
+fi
+
+if [ ! -f "$root/.swm-bootstrapped" ]; then
   if ! command -v debootstrap >/dev/null; then
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends debootstrap
   fi
-  rm -rf "$root"
+  rm -rf --one-file-system "$root"
   mkdir -p "$root"
   echo "Making a bookworm chroot in $root from $mirror"
   debootstrap --variant=minbase bookworm "$root" "$mirror"
@@ -53,18 +68,17 @@ fi
 
 # /proc for the compilers and the tests; unmounted whatever happens.
 mount -t proc proc "$root/proc"
-trap 'umount "$root/proc" 2>/dev/null || true' EXIT
+trap 'umount "$root/proc" 2>/dev/null || umount -l "$root/proc" 2>/dev/null || true' EXIT
 
 in_root() { chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
   LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive /bin/bash -c "$1"; }
 
-if [ ! -f "$root/.swm-ready" ]; then
+# Every package fully installed ("ii"), or apt runs again: it also finishes an interrupted
+# install and adds what a newer list names.
+installed=$(in_root "dpkg-query -W -f='\${db:Status-Abbrev}\n' ${packages[*]} 2>/dev/null" \
+  | grep -c '^ii' || true)
+if [ "$installed" -ne "${#packages[@]}" ]; then
   in_root "apt-get update && apt-get install -y --no-install-recommends ${packages[*]}"
-  touch "$root/.swm-ready"
-else
-  # A cached chroot from an older list: add what is missing.
-  in_root "dpkg-query -W ${packages[*]} >/dev/null 2>&1 || \
-    (apt-get update && apt-get install -y --no-install-recommends ${packages[*]})"
 fi
 echo "chroot ready in $(( $(date +%s) - start )) s."
 
@@ -72,13 +86,13 @@ echo "chroot ready in $(( $(date +%s) - start )) s."
 rm -rf "$root/src/swm"
 mkdir -p "$root/src/swm"
 git ls-files -z --cached --others --exclude-standard \
-  | (cd "$source_dir" && tar --null -T - -cf -) | tar -xf - -C "$root/src/swm"
+  | (cd "$source_dir" && tar --null --ignore-failed-read -T - -cf -) | tar -xf - -C "$root/src/swm"
 
 jobs=$(nproc)
 in_root "cd /src/swm && \
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release \
     -DSWM_BUILD_PARAVIEW_PLUGIN=OFF -DSWM_WRAP_PYTHON=OFF -DSWM_WARNINGS_AS_ERRORS=ON && \
   cmake --build build -j$jobs && \
-  ctest --test-dir build -L 'core|filters|cli' -j$jobs --output-on-failure"
+  ctest --test-dir build -L 'core|filters|cli' -j$jobs --output-on-failure --no-tests=error"
 
 echo "plain VTK build and tests done in $(( $(date +%s) - start )) s."
