@@ -18,7 +18,6 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkSmartPointer.h"
 
-#include <algorithm>
 #include <string>
 
 vtkStandardNewMacro(vtkSpectralWatermarkEmbed);
@@ -65,7 +64,7 @@ vtkSpectralWatermarkEmbed::vtkSpectralWatermarkEmbed()
 //------------------------------------------------------------------------------
 vtkSpectralWatermarkEmbed::~vtkSpectralWatermarkEmbed()
 {
-  std::fill(this->Key.begin(), this->Key.end(), '\0');
+  swm::wipe(this->Key);
   this->SetMessage(nullptr);
   this->SetKeyFile(nullptr);
 }

@@ -21,7 +21,6 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
-#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkSpectralWatermarkExtract);
@@ -111,7 +110,7 @@ vtkSpectralWatermarkExtract::vtkSpectralWatermarkExtract()
 //------------------------------------------------------------------------------
 vtkSpectralWatermarkExtract::~vtkSpectralWatermarkExtract()
 {
-  std::fill(this->Key.begin(), this->Key.end(), '\0');
+  swm::wipe(this->Key);
   this->SetExpectedMessage(nullptr);
   this->SetKeyFile(nullptr);
 }

@@ -387,7 +387,7 @@ class CommandLine(unittest.TestCase):
             return "\n".join(text) + "\n"
 
         # Every 50th triangle gets its own copies of its corners: duplicate vertices, small
-        # holes in the bunny and 70 separate triangles.
+        # holes in the bunny and 140 separate triangles.
         split_points, split_faces = list(vertices), []
         for i, face in enumerate(faces):
             if i % 50:
