@@ -208,9 +208,12 @@ PatchOptions::PatchOptions()
 
 void PatchOptions::addTo(CLI::App* command)
 {
-  command->add_option("--patch-size", this->patchSize, "Vertices per patch")
+  command
+    ->add_option("--patch-size", this->patchSize,
+      "Fewest vertices per patch; 0 chooses from the mesh: each connected component of up to "
+      "10,000 vertices whole, larger ones cut into patches of at least 10,000")
     ->capture_default_str()
-    ->check(CLI::Range(3LL, 1LL << 40));
+    ->check(CLI::IsMember({ 0LL }) | CLI::Range(3LL, 1LL << 40));
   command
     ->add_option("--max-patches", this->maximumPatches, "Most patches to make; 0: all that fit")
     ->capture_default_str()

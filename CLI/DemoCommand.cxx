@@ -60,8 +60,8 @@ vtkSmartPointer<vtkSpectralWatermarkEmbed> embedDemo(
   update(patches);
   auto* sizes =
     vtkIdTypeArray::SafeDownCast(patches->GetOutput()->GetFieldData()->GetArray("PatchSizes"));
-  std::printf(
-    "patches of 500 vertices: %lld\n", static_cast<long long>(sizes->GetNumberOfValues()));
+  std::printf("patches of at least 500 vertices, covering the bunny: %lld\n",
+    static_cast<long long>(sizes->GetNumberOfValues()));
   const std::string patchFile = (folder / "bunny_patches.vtp").string();
   writeMesh(patches->GetOutput(), patchFile, true, { source });
   std::printf("wrote %s (colour it by PatchId in ParaView)\n", patchFile.c_str());

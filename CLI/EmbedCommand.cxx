@@ -17,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,7 @@ struct EmbedOptions
   PatchOptions patches;
   // The filter's own defaults, so that the command line states none of its own.
   double strength = vtkNew<vtkSpectralWatermarkEmbed>()->GetStrength();
+  double targetMRMSPercent = 0.0;
   int chipRate = vtkNew<vtkSpectralWatermarkEmbed>()->GetChipRate();
   int bandStart = vtkNew<vtkSpectralWatermarkEmbed>()->GetBandStart();
   std::string preset = swm::methodName(swm::Method::SpectralWatermark);
@@ -77,6 +79,7 @@ void runEmbed(const EmbedOptions& options)
   embed->SetKey(key.value.c_str());
   embed->SetMessage(options.message.c_str());
   embed->SetStrength(options.strength);
+  embed->SetTargetMRMS(options.targetMRMSPercent / 100.0);
   embed->SetChipRate(options.chipRate);
   embed->SetBandStart(options.bandStart);
   embed->SetMethod(presetMethod(options.preset));
@@ -93,14 +96,39 @@ void runEmbed(const EmbedOptions& options)
   const double alpha = reference->GetFieldData()->GetArray("WatermarkAlpha")->GetTuple1(0);
   const int bandStart =
     static_cast<int>(reference->GetFieldData()->GetArray("WatermarkBandStart")->GetTuple1(0));
-  std::printf("patches: %lld of %lld vertices\n", patchCount, options.patches.patchSize);
-  std::printf("message: %.0f bits, chip rate %d, coefficients %d to %.0f, strength %g "
-              "(alpha %.4g)\n",
-    bits, options.chipRate, bandStart, bandStart + bits * options.chipRate - 1, options.strength,
-    alpha);
+  long long smallest = 0;
+  long long largest = 0;
+  for (long long p = 0; p < patchCount; ++p)
+  {
+    smallest = p == 0 ? sizes->GetValue(p) : std::min<long long>(smallest, sizes->GetValue(p));
+    largest = std::max<long long>(largest, sizes->GetValue(p));
+  }
+  if (smallest == largest)
+  {
+    std::printf("patches: %lld of %lld vertices\n", patchCount, smallest);
+  }
+  else
+  {
+    std::printf("patches: %lld of %lld to %lld vertices\n", patchCount, smallest, largest);
+  }
+  vtkFieldData* fields = reference->GetFieldData();
+  const double checksumBits = fields->GetArray("WatermarkChecksumBits")
+    ? fields->GetArray("WatermarkChecksumBits")->GetTuple1(0)
+    : 0.0;
+  const double bandLength = fields->GetArray("WatermarkBandLength")->GetTuple1(0);
+  const int chipRate = static_cast<int>(fields->GetArray("WatermarkChipRate")->GetTuple1(0));
+  std::printf("message: %.0f bits%s, chip rate %d, coefficients %d to %.0f, strength %.4g "
+              "(alpha %.4g)%s\n",
+    bits,
+    checksumBits > 0
+      ? (" and a " + std::to_string(static_cast<int>(checksumBits)) + "-bit checksum").c_str()
+      : "",
+    chipRate, bandStart, bandStart + bandLength - 1,
+    fields->GetArray("WatermarkStrength")->GetTuple1(0), alpha,
+    options.targetMRMSPercent > 0 ? ", for the target MRMS" : "");
   std::printf("carried: every patch holds all %.0f bits; %.0f chips in all (%.0f bits x %d x "
               "3 axes x %lld patches)\n",
-    bits, bits * options.chipRate * 3 * patchCount, bits, options.chipRate, patchCount);
+    bits + checksumBits, bandLength * 3 * patchCount, bits + checksumBits, chipRate, patchCount);
   const Displacement moved = vertexDisplacement(reference, watermarked);
   std::printf("distortion: RMS vertex displacement %.4f%% of the bounding-box diagonal, "
               "maximum %.4f%%\n",
@@ -147,14 +175,25 @@ void addEmbedCommand(CLI::App& app)
     ->required();
   options->key.addTo(command);
   options->patches.addTo(command);
+  CLI::Option* strength =
+    command
+      ->add_option("--strength", options->strength,
+        "Chip amplitude as a fraction of the longest bounding-box edge (the paper's beta)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command
-    ->add_option("--strength", options->strength,
-      "Chip amplitude as a fraction of the longest bounding-box edge (the paper's beta)")
+    ->add_option("--target-mrms", options->targetMRMSPercent,
+      "Embed at this visibility instead of --strength: the MRMS of the watermarked mesh, in "
+      "percent of the bounding-box diagonal (0.019 is the benchmark's geometric protocol), met "
+      "to 0.5% by scaling the watermark")
+    ->check(CLI::Range(1e-9, 100.0))
+    ->excludes(strength);
+  command
+    ->add_option("--chip-rate", options->chipRate,
+      "Coefficients per bit, axis and patch; 0 chooses from the smallest patch (the payload in "
+      "about the lowest 5% of its spectrum, 3 to 10 a bit)")
     ->capture_default_str()
-    ->check(CLI::PositiveNumber);
-  command->add_option("--chip-rate", options->chipRate, "Coefficients per bit, axis and patch")
-    ->capture_default_str()
-    ->check(CLI::Range(1, 1 << 20));
+    ->check(CLI::Range(0, 1 << 20));
   command->add_option("--band-start", options->bandStart, "First spectral coefficient used")
     ->capture_default_str()
     ->check(CLI::Range(1, 1 << 20));

@@ -151,6 +151,7 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   vtkDataArray* coverage = fields->GetArray("PatchCoverage");
   nlohmann::json report;
   report["detected"] = numberField(fields, "Detected") != 0.0;
+  report["verified"] = numberField(fields, "Verified") != 0.0;
   report["message"] = stringField(fields, "Message");
   report["bits"] = stringField(fields, "Bits");
   report["false_alarm_probability"] = numberField(fields, "FalseAlarmProbability");
@@ -213,6 +214,14 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   {
     std::printf("verdict: %s (false-alarm probability %.3g; threshold %g)\n", verdict,
       numberField(fields, "FalseAlarmProbability"), options.threshold);
+  }
+  if (detected)
+  {
+    std::printf("message %s\n",
+      numberField(fields, "Verified") != 0.0
+        ? "verified: its checksum matches, so every bit is right"
+        : "not verified: the checksum does not match (or the reference has none), so some bits "
+          "may be wrong; the detection still stands");
   }
   std::printf("score:   %.4g (mean squared normalised bit correlation; 1 on average without "
               "this key's watermark)\n",

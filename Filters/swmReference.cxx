@@ -4,6 +4,8 @@
 
 #include "swmVTKBridge.h"
 
+#include "swm/watermark/Message.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -33,6 +35,14 @@ const char* const BandLengthName = "WatermarkBandLength";
 const char* const StrengthName = "WatermarkStrength";
 const char* const AlphaName = "WatermarkAlpha";
 const char* const MethodName = "WatermarkMethod";
+const char* const ChecksumBitsName = "WatermarkChecksumBits";
+
+/// Whether a format version records WatermarkMethod.
+bool recordsMethod(double version)
+{
+  return version == ReferenceFormatVersionWithMethod ||
+    version == ReferenceFormatVersionWithChecksum;
+}
 
 void addInteger(vtkFieldData* fieldData, const char* name, vtkIdType value)
 {
@@ -77,18 +87,24 @@ bool wholeNumber(double value)
 
 const char* const ReferenceFieldNames[] = { "PatchCenterIds", "PatchSizes",
   "WatermarkFormatVersion", "WatermarkMessageLength", "WatermarkChipRate", "WatermarkBandStart",
-  "WatermarkBandLength", "WatermarkStrength", "WatermarkAlpha", "WatermarkMethod" };
+  "WatermarkBandLength", "WatermarkStrength", "WatermarkAlpha", "WatermarkMethod",
+  "WatermarkChecksumBits" };
 const int NumberOfReferenceFieldNames =
   static_cast<int>(sizeof(ReferenceFieldNames) / sizeof(ReferenceFieldNames[0]));
 
 void writeReferenceFields(vtkFieldData* fieldData, const WatermarkLayout& layout, double strength)
 {
-  const bool recordsMethod = layout.method != Method::SpectralWatermark;
-  addInteger(fieldData, FormatVersionName,
-    recordsMethod ? ReferenceFormatVersionWithMethod : ReferenceFormatVersion);
-  if (recordsMethod)
+  const int version = layout.checksumBits > 0    ? ReferenceFormatVersionWithChecksum
+    : layout.method != Method::SpectralWatermark ? ReferenceFormatVersionWithMethod
+                                                 : ReferenceFormatVersion;
+  addInteger(fieldData, FormatVersionName, version);
+  if (recordsMethod(version))
   {
     addInteger(fieldData, MethodName, static_cast<int>(layout.method));
+  }
+  if (version == ReferenceFormatVersionWithChecksum)
+  {
+    addInteger(fieldData, ChecksumBitsName, layout.checksumBits);
   }
   addInteger(fieldData, MessageLengthName, layout.messageLength);
   addInteger(fieldData, ChipRateName, layout.chipRate);
@@ -145,15 +161,15 @@ bool readMethod(vtkPolyData* reference, Method& method, std::string& error)
   vtkFieldData* fields = reference->GetFieldData();
   method = Method::SpectralWatermark;
   vtkDataArray* version = fields ? fields->GetArray(FormatVersionName) : nullptr;
-  const bool recordsMethod = version && version->GetNumberOfTuples() == 1 &&
-    version->GetNumberOfComponents() == 1 &&
-    version->GetTuple1(0) == ReferenceFormatVersionWithMethod;
-  if (!recordsMethod)
+  const bool withMethod = version && version->GetNumberOfTuples() == 1 &&
+    version->GetNumberOfComponents() == 1 && recordsMethod(version->GetTuple1(0));
+  if (!withMethod)
   {
     if (fields && fields->GetArray(MethodName))
     {
-      error = "the reference records a method but not format version " +
-        std::to_string(ReferenceFormatVersionWithMethod) + ": it is damaged";
+      error = "the reference records a method but not a format version that has one (" +
+        std::to_string(ReferenceFormatVersionWithMethod) + " or " +
+        std::to_string(ReferenceFormatVersionWithChecksum) + "): it is damaged";
       return false;
     }
     return true;
@@ -163,16 +179,19 @@ bool readMethod(vtkPolyData* reference, Method& method, std::string& error)
   {
     return false;
   }
-  if (value != static_cast<double>(static_cast<int>(Method::Ohbuchi2002)))
+  const double v = version->GetTuple1(0);
+  const bool known = value == static_cast<double>(static_cast<int>(Method::Ohbuchi2002)) ||
+    (v == ReferenceFormatVersionWithChecksum &&
+      value == static_cast<double>(static_cast<int>(Method::SpectralWatermark)));
+  if (!known)
   {
     std::ostringstream text;
     text << "the reference records the method " << value
-         << ", which is not one that format version " << ReferenceFormatVersionWithMethod
-         << " records (" << static_cast<int>(Method::Ohbuchi2002) << ", ohbuchi2002)";
+         << ", which is not one that format version " << v << " records";
     error = text.str();
     return false;
   }
-  method = Method::Ohbuchi2002;
+  method = static_cast<Method>(static_cast<int>(value));
   return true;
 }
 
@@ -211,11 +230,11 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
     error += ": it is not a SpectralWatermark reference (embed port 1, or a reference file)";
     return false;
   }
-  if (version != ReferenceFormatVersion && version != ReferenceFormatVersionWithMethod)
+  if (version != ReferenceFormatVersion && !recordsMethod(version))
   {
     std::ostringstream text;
     text << "the reference has format version " << version << ", and this build reads versions "
-         << ReferenceFormatVersion << " and " << ReferenceFormatVersionWithMethod;
+         << ReferenceFormatVersion << " to " << ReferenceFormatVersionWithChecksum;
     error = text.str();
     return false;
   }
@@ -223,6 +242,29 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   {
     return false;
   }
+  double checksumBits = 0.0;
+  if (version == ReferenceFormatVersionWithChecksum)
+  {
+    if (!scalar(fields, ChecksumBitsName, checksumBits, error))
+    {
+      return false;
+    }
+    if (checksumBits != 0.0 && checksumBits != ChecksumBits)
+    {
+      std::ostringstream value;
+      value << checksumBits;
+      error = "the reference records a checksum of " + value.str() +
+        " bits; this build knows checksums of " + std::to_string(ChecksumBits) + " bits";
+      return false;
+    }
+  }
+  else if (fields->GetArray(ChecksumBitsName))
+  {
+    error = "the reference records a checksum but not format version " +
+      std::to_string(ReferenceFormatVersionWithChecksum) + ": it is damaged";
+    return false;
+  }
+  info.layout.checksumBits = static_cast<Index>(checksumBits);
   double messageLength, chipRate, bandStart, bandLength, strength, alpha;
   if (!scalar(fields, MessageLengthName, messageLength, error) ||
     !scalar(fields, ChipRateName, chipRate, error) ||
@@ -235,7 +277,7 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   if (!wholeNumber(messageLength) || !wholeNumber(chipRate) || !wholeNumber(bandStart) ||
     messageLength < 1 || chipRate < 1 ||
     bandStart < (info.layout.method == Method::Ohbuchi2002 ? 0 : 1) || !(alpha > 0.0) ||
-    !(strength > 0.0) || bandLength != messageLength * chipRate ||
+    !(strength > 0.0) || bandLength != (messageLength + checksumBits) * chipRate ||
     bandStart + bandLength > static_cast<double>(reference->GetNumberOfPoints()))
   {
     error = "the reference's watermark fields are inconsistent (message length, chip rate, band "

@@ -24,6 +24,10 @@ constexpr int ReferenceFormatVersion = 1;
 /// Format of a reference made with another method: it adds `WatermarkMethod`, and its own
 /// version number makes builds that predate methods refuse it rather than misread it.
 constexpr int ReferenceFormatVersionWithMethod = 2;
+/// Format of a reference whose payload holds a checksum after the message: it records
+/// `WatermarkMethod` and `WatermarkChecksumBits`, and builds that predate checksums refuse it
+/// rather than read the checksum as part of the message.
+constexpr int ReferenceFormatVersionWithChecksum = 3;
 
 /// The names of everything the embedding adds: the published mesh must carry none of them.
 extern const char* const PatchIdName;

@@ -21,6 +21,7 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <string>
 
 vtkStandardNewMacro(vtkSpectralWatermarkEmbed);
@@ -144,18 +145,44 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
     this->Method == METHOD_OHBUCHI2002 ? swm::Method::Ohbuchi2002 : swm::Method::SpectralWatermark;
   // The paper's eq. 4 indexes the band from the first coefficient, the constant eigenvector.
   layout.bandStart = layout.method == swm::Method::Ohbuchi2002 ? 0 : this->BandStart;
+  // A checksum after the message lets extraction tell a correct message from one with errors;
+  // the paper's payload is the message alone.
+  layout.checksumBits = layout.method == swm::Method::Ohbuchi2002 ? 0 : swm::ChecksumBits;
+  const std::vector<std::vector<swm::Index>> patchVertices =
+    swm::patchVertexLists(patches.patchIds, static_cast<swm::Index>(patches.centers.size()));
+  if (layout.chipRate == 0 && !patchVertices.empty())
+  {
+    size_t smallest = patchVertices.front().size();
+    for (const auto& patch : patchVertices)
+    {
+      smallest = std::min(smallest, patch.size());
+    }
+    layout.chipRate = swm::automaticChipRate(
+      static_cast<swm::Index>(smallest), layout.payloadLength(), layout.bandStart);
+  }
   layout.alpha = this->Strength * swm::longestBoundingBoxEdge(mesh.points);
   if (!(layout.alpha > 0.0))
   {
     return this->Fail("the Strength must be positive");
   }
-  const swm::EmbeddingResult result =
-    swm::embedWatermark(mesh.points, swm::MeshGraph::fromPolygons(mesh.points, mesh.polygons),
-      swm::patchVertexLists(patches.patchIds, static_cast<swm::Index>(patches.centers.size())),
-      message, swm::ChipSequence(key.value), layout, swm::bridge::execution(this, 0.0, 0.95));
+  const bool targeted = this->TargetMRMS > 0.0;
+  swm::EmbeddingResult result = swm::embedWatermark(mesh.points,
+    swm::MeshGraph::fromPolygons(mesh.points, mesh.polygons), patchVertices, message,
+    swm::ChipSequence(key.value), layout, swm::bridge::execution(this, 0.0, targeted ? 0.6 : 0.95));
+  double strength = this->Strength;
+  if (targeted)
+  {
+    // The embedding is linear in the strength: scaling its displacement is embedding at the
+    // scaled strength, so the eigen-solves are not repeated.
+    const double scale = swm::scaleForTargetMRMS(
+      mesh, result.points, this->TargetMRMS, 0.005, swm::bridge::execution(this, 0.6, 0.95));
+    result.points = swm::scaledDisplacement(mesh.points, result.points, scale);
+    strength *= scale;
+    layout.alpha *= scale;
+  }
 
   writePublished(input, result.points, vtkPolyData::GetData(outputVector, 0));
-  writeReference(input, layout, this->Strength, vtkPolyData::GetData(outputVector, 1));
+  writeReference(input, layout, strength, vtkPolyData::GetData(outputVector, 1));
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -167,6 +194,7 @@ void vtkSpectralWatermarkEmbed::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Message: " << (this->Message ? this->Message : "(none)") << "\n";
   os << indent << "ChipRate: " << this->ChipRate << "\n";
   os << indent << "Strength: " << this->Strength << "\n";
+  os << indent << "TargetMRMS: " << this->TargetMRMS << "\n";
   os << indent << "BandStart: " << this->BandStart << "\n";
   os << indent << "Method: " << this->Method << "\n";
 }

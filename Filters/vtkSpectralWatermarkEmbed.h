@@ -7,9 +7,10 @@
  * vtkSpectralWatermarkEmbed implements the embedding of Ohbuchi, Mukaiyama and Takahashi (2002),
  * sections 2.2 to 2.4. Its input is the output of vtkWatermarkPatchFilter, or any mesh with the
  * point array `PatchId` and the field array `PatchCenterIds`. For each patch it computes the
- * lowest eigenvectors of the patch's Kirchhoff matrix (its mesh spectrum), repeats each message
- * bit ChipRate times, maps it to +1/-1, multiplies it by a keyed pseudo-random +1/-1 sequence and
- * by alpha = Strength x (the longest edge of the model's bounding box), and adds the result to
+ * lowest eigenvectors of the patch's Kirchhoff matrix (its mesh spectrum), appends a 16-bit
+ * checksum (CRC-16) to the message so that extraction can verify it, repeats each bit of that
+ * payload ChipRate times, maps it to +1/-1, multiplies it by a keyed pseudo-random +1/-1 sequence
+ * and by alpha = Strength x (the longest edge of the model's bounding box), and adds the result to
  * the spectral coefficients of x, y and z from BandStart on. Every patch carries the whole
  * message; only patch vertices move, and the displacement fades out over each patch's two outer
  * rings so that patch borders leave no step.
@@ -21,9 +22,10 @@
  *
  * Output port 1, "Reference", is the original mesh with `PatchId`, `PatchCenterIds` and the
  * field arrays extraction needs: `WatermarkFormatVersion`, `WatermarkMessageLength`,
- * `WatermarkChipRate`, `WatermarkBandStart`, `WatermarkBandLength`, `WatermarkStrength` and
- * `WatermarkAlpha` (and, for the paper's method, `WatermarkMethod`, with format version 2). It
- * never holds the key; the owner keeps it with the key.
+ * `WatermarkChipRate`, `WatermarkBandStart`, `WatermarkBandLength`, `WatermarkStrength`,
+ * `WatermarkAlpha`, `WatermarkMethod` and `WatermarkChecksumBits` (format version 3; the
+ * paper's method, which has no checksum, writes version 2 without the last). It never holds the
+ * key; the owner keeps it with the key.
  *
  * The key comes from Key or KeyFile (see vtkSpectralWatermarkKeyedAlgorithm). The same input,
  * key and message give bit-identical outputs, run after run and for any NumberOfThreads.
@@ -62,10 +64,13 @@ public:
 
   ///@{
   /**
-   * How many spectral coefficients (per axis and patch) carry each bit. Default 3. The message
-   * length times the chip rate must fit in the smallest patch's spectrum.
+   * How many spectral coefficients (per axis and patch) carry each bit. The default, 0, chooses
+   * it from the smallest patch (swm::automaticChipRate()): the payload fills about the lowest 5%
+   * of its spectrum, with 3 to 10 chips a bit. The payload (the message and its checksum)
+   * times the chip rate must fit in the smallest patch's spectrum; the reference records the
+   * rate used.
    */
-  vtkSetClampMacro(ChipRate, int, 1, VTK_INT_MAX);
+  vtkSetClampMacro(ChipRate, int, 0, VTK_INT_MAX);
   vtkGetMacro(ChipRate, int);
   ///@}
 
@@ -76,6 +81,18 @@ public:
    */
   vtkSetClampMacro(Strength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Strength, double);
+  ///@}
+
+  ///@{
+  /**
+   * The visibility to embed at, instead of a strength: the MRMS of the watermarked mesh against
+   * the input (see vtkMeshDistortion), as a fraction of the bounding-box diagonal; 0.00019 is
+   * the geometric protocol of Wang et al. (2010). The watermark is embedded at Strength, then
+   * its displacement is scaled until the MRMS is within 0.5% of the target, and the reference
+   * records the strength that gives. Default 0: Strength is used as it is.
+   */
+  vtkSetClampMacro(TargetMRMS, double, 0.0, 1.0);
+  vtkGetMacro(TargetMRMS, double);
   ///@}
 
   ///@{
@@ -113,8 +130,9 @@ protected:
    * The parameters; see their Set and Get methods.
    */
   char* Message = nullptr;
-  int ChipRate = 3;
+  int ChipRate = 0;
   double Strength = 0.001;
+  double TargetMRMS = 0.0;
   int BandStart = 1;
   int Method = METHOD_SPECTRAL_WATERMARK;
   ///@}

@@ -83,12 +83,16 @@ void addResultFields(
     errors->InsertNextValue(bitErrors);
     fields->AddArray(errors);
   }
-  fields->AddArray(swm::bridge::newStringArray("Message", swm::formatHex(result.bits)));
-  fields->AddArray(swm::bridge::newStringArray("Bits", swm::formatBits(result.bits)));
-  auto detected = vtkSmartPointer<vtkIntArray>::New();
-  detected->SetName("Detected");
-  detected->InsertNextValue(result.detected ? 1 : 0);
-  fields->AddArray(detected);
+  fields->AddArray(swm::bridge::newStringArray("Message", swm::formatHex(result.message)));
+  fields->AddArray(swm::bridge::newStringArray("Bits", swm::formatBits(result.message)));
+  for (const auto& [name, value] :
+    { std::make_pair("Detected", result.detected), std::make_pair("Verified", result.verified) })
+  {
+    auto flag = vtkSmartPointer<vtkIntArray>::New();
+    flag->SetName(name);
+    flag->InsertNextValue(value ? 1 : 0);
+    fields->AddArray(flag);
+  }
   using swm::bridge::newDoubleArray;
   fields->AddArray(newDoubleArray("DetectionScore", { result.score }));
   fields->AddArray(newDoubleArray("DetectionStatistic", { result.statistic }));
@@ -117,20 +121,25 @@ vtkSmartPointer<vtkDoubleArray> residualArray(const Inputs& inputs)
   return swm::bridge::newDoubleArray("WatermarkResidual", residual);
 }
 
-/// One row per bit: its index, value, correlation, confidence and z-score.
+/// One row per payload bit: its index, value, whether it is a checksum bit, correlation,
+/// confidence and z-score.
 void fillBitTable(vtkTable* table, const swm::ExtractionResult& result)
 {
   auto bit = vtkSmartPointer<vtkIntArray>::New();
   bit->SetName("Bit");
   auto value = vtkSmartPointer<vtkIntArray>::New();
   value->SetName("Value");
+  auto checksum = vtkSmartPointer<vtkIntArray>::New();
+  checksum->SetName("Checksum");
   for (size_t b = 0; b < result.bits.size(); ++b)
   {
     bit->InsertNextValue(static_cast<int>(b));
     value->InsertNextValue(result.bits[b] ? 1 : 0);
+    checksum->InsertNextValue(b >= result.message.size() ? 1 : 0);
   }
   table->AddColumn(bit);
   table->AddColumn(value);
+  table->AddColumn(checksum);
   table->AddColumn(swm::bridge::newDoubleArray("Correlation", result.correlation));
   table->AddColumn(swm::bridge::newDoubleArray("Confidence", result.confidence));
   table->AddColumn(swm::bridge::newDoubleArray("ZScore", result.zScore));
@@ -304,7 +313,7 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
     bitErrors = 0;
     for (size_t b = 0; b < expected.size(); ++b)
     {
-      bitErrors += expected[b] != result.bits[b] ? 1 : 0;
+      bitErrors += expected[b] != result.message[b] ? 1 : 0;
     }
   }
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);

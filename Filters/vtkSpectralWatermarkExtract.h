@@ -22,10 +22,18 @@
  *
  * Output port 0 is the suspect with the point array `WatermarkResidual` (|suspect - reference|
  * on patch vertices, 0 elsewhere; the active scalars). Output port 1 is a vtkTable with one row
- * per bit: `Bit`, `Value`, `Correlation`, `Confidence` and `ZScore`. Both carry the field data
- * `Message` (hexadecimal), `Bits`, `Detected`, `DetectionScore`, `DetectionStatistic`,
+ * per payload bit (the message, then its checksum): `Bit`, `Value`, `Checksum` (1 for a checksum
+ * bit), `Correlation`, `Confidence` and `ZScore`. Both carry the field data `Message`
+ * (hexadecimal), `Bits`, `Detected`, `Verified`, `DetectionScore`, `DetectionStatistic`,
  * `FalseAlarmProbability`, `Log10FalseAlarmProbability`, `FalseAlarmThreshold`,
  * `PatchCorrelation` and `PatchCoverage`, and `BitErrors` when an ExpectedMessage is set.
+ *
+ * `Detected` (1 or 0) says whether the suspect carries this key's watermark, at the stated
+ * false-alarm probability. `Verified` (1 or 0) says whether, besides, the decoded checksum
+ * matches the decoded message, so the message is right bit for bit (up to a 2^-16 chance); it
+ * is always 0 for references without a checksum (the paper's method, and references made before
+ * checksums). Detected but not verified is still evidence of the watermark; its message holds
+ * errors.
  *
  * The eigen-solves depend only on the reference: they are kept (up to 1 GiB) and reused for
  * every suspect, key and threshold until the reference changes. The key comes from Key or

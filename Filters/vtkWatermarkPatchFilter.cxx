@@ -37,12 +37,18 @@ int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   const swm::MeshGraph graph = swm::MeshGraph::fromPolygons(mesh.points, mesh.polygons);
   this->UpdateProgress(0.1);
+  if (this->PatchSize == 1 || this->PatchSize == 2)
+  {
+    return this->Fail("PatchSize " + std::to_string(this->PatchSize) +
+      " is too small: a patch needs at least 3 vertices (0 chooses the size from the mesh)");
+  }
   swm::PatchOptions options;
-  options.patchSize = this->PatchSize;
+  options.patchSize = this->PatchSize > 0 ? this->PatchSize : swm::automaticPatchSize(graph);
   options.maximumNumberOfPatches = this->MaximumNumberOfPatches;
   options.seeds[0] = this->SeedIds[0];
   options.seeds[1] = this->SeedIds[1];
   options.seedsAreCenters = this->Method == METHOD_OHBUCHI2002;
+  options.partition = this->Method != METHOD_OHBUCHI2002;
   const swm::PatchLayout layout = swm::buildPatches(mesh.points, graph, options);
   for (const std::string& warning : layout.warnings)
   {

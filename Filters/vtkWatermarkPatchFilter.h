@@ -6,10 +6,12 @@
  *
  * vtkWatermarkPatchFilter implements the patch generation of Ohbuchi, Mukaiyama and
  * Takahashi (2002), section 2.2. Patch centres are laid on an approximate triangular lattice
- * over the surface whose first edge runs from the first seed vertex towards the second; each
- * patch is then grown around its centre by Dijkstra's algorithm over the surface graph (edge
- * lengths as weights) until it holds PatchSize vertices. Patches never overlap: each grows only
- * inside its centre's geodesic Voronoi cell, and centres whose cells are too small are dropped.
+ * over the surface whose first edge runs from the first seed vertex towards the second, and
+ * centres whose geodesic Voronoi cells (by Dijkstra's algorithm over the surface graph, edge
+ * lengths as weights) hold fewer than PatchSize vertices are dropped. Under the default method
+ * each patch is its centre's whole cell, so the patches partition every component they cover;
+ * under METHOD_OHBUCHI2002 each patch is the disc of the PatchSize vertices nearest its centre
+ * inside its cell, as in the paper, and the rest carries nothing.
  *
  * The output is the input mesh, with points, cells, point order and arrays unchanged, plus:
  * - point data `PatchId` (vtkIdType; -1 outside every patch), set as the active scalars;
@@ -45,9 +47,12 @@ public:
 
   ///@{
   /**
-   * Lower bound on the number of vertices of each patch. Default 1000.
+   * Lower bound on the number of vertices of each patch. The default, 0, chooses it from the
+   * mesh (swm::automaticPatchSize()): each connected component of up to 10,000 vertices is one
+   * patch, and larger ones are cut into patches of at least 10,000. Values 1 and 2
+   * are errors.
    */
-  vtkSetClampMacro(PatchSize, vtkIdType, 3, VTK_ID_MAX);
+  vtkSetClampMacro(PatchSize, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(PatchSize, vtkIdType);
   ///@}
 
@@ -96,7 +101,7 @@ protected:
   /**
    * The parameters; see their Set and Get methods.
    */
-  vtkIdType PatchSize = 1000;
+  vtkIdType PatchSize = 0;
   vtkIdType MaximumNumberOfPatches = 0;
   vtkIdType SeedIds[2] = { -1, -1 };
   int Method = METHOD_SPECTRAL_WATERMARK;

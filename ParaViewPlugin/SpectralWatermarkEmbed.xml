@@ -62,11 +62,13 @@
       <IntVectorProperty name="ChipRate"
                          command="SetChipRate"
                          number_of_elements="1"
-                         default_values="3">
-        <IntRangeDomain name="range" min="1"/>
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Spectral coefficients per bit, per axis and patch. Higher is more robust, but the
-          message length times the chip rate must fit in the smallest patch.
+          Spectral coefficients per bit, per axis and patch. 0 (the default) chooses it from the
+          smallest patch: the payload (the message and its 16-bit checksum) in about the lowest
+          5% of its spectrum, 3 to 10 a bit. The payload times the chip rate must fit in the
+          smallest patch.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Strength"
@@ -77,6 +79,18 @@
         <Documentation>
           The chip amplitude as a fraction of the longest edge of the bounding box (the paper's
           beta). Higher is more robust and more visible.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetMRMS"
+                            command="SetTargetMRMS"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The visibility to embed at, instead of Strength: the MRMS of the watermarked mesh
+          against the input, as a fraction of the bounding-box diagonal (0.00019 is the
+          benchmark's geometric protocol). The watermark is scaled until it is met to 0.5%, and
+          the reference records the strength that gives. 0 (the default) uses Strength as it is.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BandStart"
@@ -110,6 +124,7 @@
         <Property name="Message"/>
         <Property name="ChipRate"/>
         <Property name="Strength"/>
+        <Property name="TargetMRMS"/>
         <Property name="Method"/>
       </PropertyGroup>
       <Hints>

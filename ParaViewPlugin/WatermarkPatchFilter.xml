@@ -8,10 +8,12 @@
         long_help="Grows disjoint, connected patches of at least Patch Size vertices around centres laid on a triangular lattice over the surface.">
         Patch generation of Ohbuchi, Mukaiyama and Takahashi (2002). Patch centres are laid on
         an approximate triangular lattice over the surface; the lattice's first edge runs from
-        the first seed vertex towards the second. Each patch is grown around its centre by
-        Dijkstra's algorithm over the surface graph, with edge lengths as weights, until it
-        holds Patch Size vertices. Patches never overlap, and centres whose share of the surface
-        is too small are dropped.
+        the first seed vertex towards the second. Each centre's share of the surface (its
+        geodesic Voronoi cell, by Dijkstra's algorithm over the surface graph with edge lengths
+        as weights) must hold Patch Size vertices, or the centre is dropped. Under the default
+        method each patch is its centre's whole cell, so the patches cover every connected
+        component they are laid on; under ohbuchi2002 each is the disc of Patch Size vertices
+        nearest its centre, as in the paper. Patches never overlap.
 
         The output is the input mesh unchanged, plus the point array PatchId (-1 outside every
         patch) and the field arrays PatchCenterIds (the patch key) and PatchSizes. Running the
@@ -31,11 +33,14 @@
       <IntVectorProperty name="PatchSize"
                          command="SetPatchSize"
                          number_of_elements="1"
-                         default_values="1000">
-        <IntRangeDomain name="range" min="3"/>
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          The number of vertices of each patch. Larger patches carry more bits and resist
-          cropping less; smaller ones give more patches.
+          The fewest vertices of each patch; 0 (the default) chooses it from the mesh: each
+          connected component of up to 10,000 vertices is one patch, and larger ones are cut
+          into patches of at least 10,000. Larger patches put the message in lower
+          frequencies of the shape and carry more bits; smaller ones give more patches. 1 and 2
+          are errors.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumNumberOfPatches"

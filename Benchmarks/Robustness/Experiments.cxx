@@ -127,12 +127,12 @@ struct Model
   std::string name;
   std::string file;
   vtkSmartPointer<vtkPolyData> mesh;
-  long long patchSize = 0;
-  int chipRate = 0;
+  long long patchSize = 0; ///< 0: chosen from the mesh
+  int chipRate = 0;        ///< 0: chosen from the smallest patch
 };
 
-/// Patches of a fifth of the mesh, between 1,400 and 7,000 vertices; chips for 64 bits in about
-/// the lowest 5% of each patch's spectrum, at least 2 and at most 10 per bit.
+/// A bundled mesh, watermarked with the library's defaults: the patches and the chip rate
+/// that vtkWatermarkPatchFilter and vtkSpectralWatermarkEmbed choose from the mesh.
 Model model(const std::string& name, const std::string& data)
 {
   for (const auto& [known, file] : gridModels())
@@ -143,9 +143,6 @@ Model model(const std::string& name, const std::string& data)
       m.name = name;
       m.file = file;
       m.mesh = readMesh((std::filesystem::path(data) / file).string());
-      const long long n = m.mesh->GetNumberOfPoints();
-      m.patchSize = std::clamp<long long>(n / 5, 1400, 7000);
-      m.chipRate = std::clamp(static_cast<int>(0.05 * m.patchSize / 64.0), 2, 10);
       return m;
     }
   }
@@ -379,8 +376,6 @@ GridResults runGrid(const Settings& settings)
       e.model = m.name;
       e.protocol = protocol;
       e.vertices = m.mesh->GetNumberOfPoints();
-      e.patchSize = m.patchSize;
-      e.chipRate = m.chipRate;
       e.strength = strength;
       std::printf("%s, %s protocol: beta %.4g (calibrated in %.1f s), %d seeds x %zu attacks\n",
         m.name.c_str(), protocol.c_str(), strength, since(calibrationStart), settings.seeds,
@@ -394,6 +389,13 @@ GridResults runGrid(const Settings& settings)
         auto* sizes =
           vtkIdTypeArray::SafeDownCast(w.reference->GetFieldData()->GetArray("PatchSizes"));
         e.patches = sizes ? sizes->GetNumberOfValues() : 0;
+        e.chipRate = static_cast<int>(field(w.reference, "WatermarkChipRate"));
+        for (vtkIdType p = 0; p < e.patches; ++p)
+        {
+          const long long size = sizes->GetValue(p);
+          e.smallestPatch = p == 0 ? size : std::min(e.smallestPatch, size);
+          e.largestPatch = std::max(e.largestPatch, size);
+        }
         e.embedSeconds.push_back(w.seconds);
         const Distortion d = measure(m.mesh, w.mesh, true, settings.threads);
         e.mrms.push_back(d.mrms);

@@ -90,7 +90,8 @@ struct Embedding
   std::string protocol;
   long long vertices = 0;
   long long patches = 0;
-  long long patchSize = 0;
+  long long smallestPatch = 0; ///< vertices
+  long long largestPatch = 0;  ///< vertices
   int chipRate = 0;
   double strength = 0.0; ///< beta, set by the protocol
   std::vector<double> mrms;

@@ -177,16 +177,17 @@ ReportTable resultsTable(const ReportData& d)
 
 ReportTable embeddingsTable(const ReportData& d)
 {
-  ReportTable table({ { "model" }, { "protocol" }, { "vertices" }, { "patches" }, { "patch_size" },
-    { "chip_rate" }, { "beta" }, { "mrms_mean" }, { "mrms_max" }, { "msdm2_mean" },
-    { "embed_seconds" }, { "extract_seconds_cold" }, { "extract_seconds_warm" } });
+  ReportTable table({ { "model" }, { "protocol" }, { "vertices" }, { "patches" },
+    { "smallest_patch" }, { "largest_patch" }, { "chip_rate" }, { "beta" }, { "mrms_mean" },
+    { "mrms_max" }, { "msdm2_mean" }, { "embed_seconds" }, { "extract_seconds_cold" },
+    { "extract_seconds_warm" } });
   for (const Embedding& e : d.grid.embeddings)
   {
     const double largest =
       e.mrms.empty() ? std::nan("") : *std::max_element(e.mrms.begin(), e.mrms.end());
     table.addRow({ e.model, e.protocol, std::to_string(e.vertices), std::to_string(e.patches),
-      std::to_string(e.patchSize), std::to_string(e.chipRate), number(e.strength),
-      number(mean(e.mrms)), number(largest), number(mean(e.msdm2)),
+      std::to_string(e.smallestPatch), std::to_string(e.largestPatch), std::to_string(e.chipRate),
+      number(e.strength), number(mean(e.mrms)), number(largest), number(mean(e.msdm2)),
       number(median(e.embedSeconds), "%.2f"), number(median(e.coldExtractSeconds), "%.2f"),
       number(median(e.warmExtractSeconds), "%.2f") });
   }
@@ -216,6 +217,9 @@ void writeIntroduction(std::ostream& md, const Settings& settings)
         "all.\n\n";
   md << "- Messages: 64 random bits per seed, with a key per seed; " << settings.seeds << " seed"
      << (settings.seeds > 1 ? "s" : "") << " per model and protocol.\n";
+  md << "- Embedding uses the library's defaults, as `spectral-watermark embed` does: patches and "
+        "chip rate chosen from the mesh, and a 16-bit checksum after the message (so 80 bits are "
+        "embedded; BER counts the 64 of the message).\n";
   md << "- Extraction is informed (it has the reference) but does not know the attack: every "
         "suspect is aligned (vtkMeshAlignPowell), "
         "resampled onto the reference when its cells differ (vtkConnectivityResample), then "
@@ -350,17 +354,20 @@ void writeEmbeddings(std::ostream& md, const ReportData& d)
   md << "Distortion of the watermarked mesh against the original, mean over seeds. Times are "
         "medians: extraction includes alignment and resampling; the first extraction of a "
         "reference also computes its spectra.\n\n";
-  ReportTable table({ { "model" }, { "vertices", Align::Right }, { "patches x size", Align::Right },
-    { "chip rate", Align::Right }, { "protocol" }, { "beta", Align::Right },
-    { "MRMS (% diag)", Align::Right }, { "MSDM2", Align::Right }, { "embed (s)", Align::Right },
-    { "first extract (s)", Align::Right }, { "later extracts (s)", Align::Right } });
+  ReportTable table(
+    { { "model" }, { "vertices", Align::Right }, { "patches: vertices", Align::Right },
+      { "chip rate", Align::Right }, { "protocol" }, { "beta", Align::Right },
+      { "MRMS (% diag)", Align::Right }, { "MSDM2", Align::Right }, { "embed (s)", Align::Right },
+      { "first extract (s)", Align::Right }, { "later extracts (s)", Align::Right } });
   for (const Embedding& e : d.grid.embeddings)
   {
     table.addRow({ e.model, std::to_string(e.vertices),
-      std::to_string(e.patches) + " x " + std::to_string(e.patchSize), std::to_string(e.chipRate),
-      e.protocol, number(e.strength, "%.3g"), number(100.0 * mean(e.mrms), "%.4f"),
-      number(mean(e.msdm2), "%.3f"), number(median(e.embedSeconds), "%.2f"),
-      number(median(e.coldExtractSeconds), "%.2f"), number(median(e.warmExtractSeconds), "%.2f") });
+      std::to_string(e.patches) + ": " + std::to_string(e.smallestPatch) +
+        (e.largestPatch > e.smallestPatch ? " to " + std::to_string(e.largestPatch) : ""),
+      std::to_string(e.chipRate), e.protocol, number(e.strength, "%.3g"),
+      number(100.0 * mean(e.mrms), "%.4f"), number(mean(e.msdm2), "%.3f"),
+      number(median(e.embedSeconds), "%.2f"), number(median(e.coldExtractSeconds), "%.2f"),
+      number(median(e.warmExtractSeconds), "%.2f") });
   }
   md << table.markdown() << "\n";
 }

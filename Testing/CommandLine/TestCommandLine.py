@@ -69,7 +69,9 @@ class CommandLine(unittest.TestCase):
         lines = [l.split() for l in result.stdout.splitlines()[2:] if l.split()[0].isdigit()]
         self.assertGreaterEqual(len(lines), 8)
         self.assertEqual(lines[0][1], "10")
-        self.assertTrue(all(l[2] == "300" for l in lines))
+        # The patches partition the bunny: every vertex in one, each of at least 300.
+        self.assertTrue(all(int(l[2]) >= 300 for l in lines))
+        self.assertEqual(sum(int(l[2]) for l in lines), 3485)
         self.assertTrue(os.path.getsize(out) > 0)
         self.assertEqual(os.listdir(self.folder), ["bunny.vtp"])
 
@@ -192,7 +194,7 @@ class CommandLine(unittest.TestCase):
             (["--message", "0xfeed"], "no key"),
             (["--key", "k", "--message", "0xfe_d"], "not a hexadecimal digit"),
             (["--key", "k", "--message", "feed"], "must be 0x"),
-            (["--key", "k", "--message", "0x" + "f" * 64, "--patch-size", "300"], "at most"),
+            (["--key", "k", "--message", "0x" + "f" * 200, "--patch-size", "300"], "at most"),
         ]
         for extra, expected in cases:
             result = run("embed", BUNNY, self.path("out.ply"), "--reference", ref, *extra)
@@ -217,7 +219,7 @@ class CommandLine(unittest.TestCase):
     def embedded(self):
         out, ref = self.path("bunny.ply"), self.path("bunny_ref.vtp")
         result = run("embed", BUNNY, out, "--reference", ref, "--key", "cli key",
-                     "--message", "0xdeadbeefcafe", "--patch-size", "500")
+                     "--message", "0xdeadbeefcafe", "--patch-size", "500", "--chip-rate", "3")
         self.assertEqual(result.returncode, 0, result.stderr)
         return out, ref
 
@@ -229,12 +231,14 @@ class CommandLine(unittest.TestCase):
         self.assertIn("message: 0xdeadbeefcafe", result.stdout)
         self.assertIn("WATERMARK DETECTED", result.stdout)
         self.assertIn("bit errors: 0 of 48", result.stdout)
+        self.assertIn("message verified: its checksum matches", result.stdout)
         report = json.loads(run("extract", out, "--reference", ref, "--key", "cli key",
                                 "--no-align", "--expect", "0xdeadbeefcafe", "--json").stdout)
-        for key in ("detected", "message", "bits", "false_alarm_probability", "detection_score",
-                    "bit_errors", "patches"):
+        for key in ("detected", "verified", "message", "bits", "false_alarm_probability",
+                    "detection_score", "bit_errors", "patches"):
             self.assertIn(key, report)
         self.assertTrue(report["detected"])
+        self.assertTrue(report["verified"])
         self.assertEqual(report["bit_errors"], 0)
         self.assertEqual(report["bits"], bin(0xdeadbeefcafe)[2:].zfill(48))
         self.assertGreater(len(report["patches"]), 0)
@@ -244,6 +248,7 @@ class CommandLine(unittest.TestCase):
         wrong = json.loads(run("extract", out, "--reference", ref, "--key", "other key",
                                "--no-align", "--json").stdout)
         self.assertFalse(wrong["detected"])
+        self.assertFalse(wrong["verified"])
         self.assertGreater(wrong["false_alarm_probability"], 1e-6)
         self.assertNotIn("bit_errors", wrong)
 
@@ -253,7 +258,9 @@ class CommandLine(unittest.TestCase):
                      "--message", "0xdeadbeefcafe", "--patch-size", "500", "--preset",
                      "ohbuchi2002")
         self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertIn("coefficients 0 to 143", result.stdout)
+        # The paper's payload is the message alone, from coefficient 0; the chip rate is chosen
+        # from the 500-vertex patches: 3.
+        self.assertIn("message: 48 bits, chip rate 3, coefficients 0 to 143", result.stdout)
         attacked = self.path("paper_moved.ply")
         self.assertEqual(run("attack", out, attacked, "--type", "similarity").returncode, 0)
         found = run("extract", attacked, "--reference", ref, "--key", "cli key",
@@ -500,13 +507,13 @@ class CommandLine(unittest.TestCase):
         return paths
 
     def test_unusual_but_usable_inputs_work_in_every_subcommand(self):
-        # The game character's largest piece has 272 vertices: patches of 1000 cannot fit.
-        patch_sizes = {"pinched_split_wuson.off": "250"}
+        # With the defaults, the patches follow the mesh: the game character's largest piece,
+        # of 272 vertices, is one patch.
         for name, mesh in sorted(self.unusual_inputs().items()):
             stem = os.path.join(self.folder, os.path.splitext(name)[0])
             marked, ref = stem + "_w.ply", stem + "_ref.vtp"
             embed = run("embed", mesh, marked, "--reference", ref, "--key", "k",
-                        "--message", "0xbeef", "--patch-size", patch_sizes.get(name, "1000"))
+                        "--message", "0xbeef")
             self.assertEqual(embed.returncode, 0, name + ": " + embed.stderr)
             attacked = stem + "_noisy.ply"
             attack = run("attack", marked, attacked, "--type", "noise", "--amplitude", "0.0005")
@@ -521,10 +528,11 @@ class CommandLine(unittest.TestCase):
             self.assertEqual(report["bit_errors"], 0, name)
             self.assertTrue(report["detected"], name)
 
-    def test_a_mesh_in_pieces_too_small_for_a_patch_is_a_clear_error(self):
+    def test_pieces_too_small_for_the_patch_size_asked_for_are_a_clear_error(self):
         wuson = os.path.join(DATA, "Wuson.off")
         marked, ref = self.path("wuson_w.ply"), self.path("wuson_ref.vtp")
-        embed = run("embed", wuson, marked, "--reference", ref, "--key", "k", "--message", "0xbeef")
+        embed = run("embed", wuson, marked, "--reference", ref, "--key", "k", "--message", "0xbeef",
+                    "--patch-size", "1000")
         self.assertEqual(embed.returncode, 1, embed.stderr)
         self.assertIn("no patch of 1000 vertices fits", embed.stderr)
         self.assertFalse(os.path.exists(marked) or os.path.exists(ref))

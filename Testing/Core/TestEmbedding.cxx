@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "swm/watermark/Embedding.h"
 
+#include "swm/metrics/SurfaceDistance.h"
 #include "swm/patches/PatchLayout.h"
 #include "swmFigures.h"
 #include "swmTestMeshes.h"
@@ -233,4 +234,46 @@ TEST(Embedding, CapacityErrorsSayWhatFits)
   EXPECT_THROW(swm::embedWatermark(scene.mesh.points, scene.graph, {}, swm::parseMessage("0xff"),
                  swm::ChipSequence("k"), layoutFor(8, 1, 1e-3)),
     swm::Error);
+}
+
+TEST(Embedding, ATargetMRMSIsMetByScalingTheDisplacement)
+{
+  const Scene scene = torusScene(400);
+  const swm::EmbeddingResult result = swm::embedWatermark(scene.mesh.points, scene.graph,
+    scene.patches, swm::parseMessage("0xc3a5"), swm::ChipSequence("k"), layoutFor(16, 5, 1e-3));
+  for (const double target : { 1e-4, 1.9e-4, 1e-3 })
+  {
+    const double scale = swm::scaleForTargetMRMS(scene.mesh, result.points, target);
+    swm::SurfaceMesh moved = scene.mesh;
+    moved.points = swm::scaledDisplacement(scene.mesh.points, result.points, scale);
+    const double mrms = swm::surfaceDistance(scene.mesh, moved).relativeMRMS();
+    EXPECT_NEAR(mrms / target, 1.0, 0.005) << target;
+  }
+  // Scaling the displacement is embedding at the scaled strength: the embedding is linear.
+  const swm::EmbeddingResult twice = swm::embedWatermark(scene.mesh.points, scene.graph,
+    scene.patches, swm::parseMessage("0xc3a5"), swm::ChipSequence("k"), layoutFor(16, 5, 2e-3));
+  const std::vector<swm::Point3> scaled =
+    swm::scaledDisplacement(scene.mesh.points, result.points, 2.0);
+  for (size_t i = 0; i < scaled.size(); ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      ASSERT_NEAR(scaled[i][a], twice.points[i][a], 1e-12);
+    }
+  }
+  EXPECT_THROW(swm::scaleForTargetMRMS(scene.mesh, scene.mesh.points, 1e-4), swm::Error);
+  EXPECT_THROW(swm::scaleForTargetMRMS(scene.mesh, result.points, 0.0), swm::Error);
+}
+
+TEST(Embedding, TheAutomaticChipRateFillsAboutTheLowestTwentiethOfTheSmallestPatch)
+{
+  // 5% of 20,000 vertices is 1000 coefficients: 12 chips for 80 bits, capped at 10.
+  EXPECT_EQ(swm::automaticChipRate(20000, 80), 10);
+  EXPECT_EQ(swm::automaticChipRate(9383, 80), 5);
+  // Small patches get the floor of 3, and never more than fit.
+  EXPECT_EQ(swm::automaticChipRate(2775, 80), 3);
+  EXPECT_EQ(swm::automaticChipRate(250, 80), 3);
+  EXPECT_EQ(swm::automaticChipRate(200, 80), 2);
+  EXPECT_EQ(swm::automaticChipRate(150, 80), 1);
+  EXPECT_THROW(swm::automaticChipRate(150, 0), swm::Error);
 }

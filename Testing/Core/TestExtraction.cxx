@@ -96,6 +96,49 @@ TEST(Extraction, RoundTripReadsEveryBitAndDetects)
   }
 }
 
+TEST(Extraction, TheChecksumVerifiesAnIntactMessageAndNotOneWithABitFlipped)
+{
+  const Watermarked& s = scene();
+  swm::WatermarkLayout layout = s.layout;
+  layout.checksumBits = swm::ChecksumBits;
+  const swm::ChipSequence chips("checksum key");
+  const auto points =
+    swm::embedWatermark(s.mesh.points, s.graph, s.patches, s.message, chips, layout).points;
+  swm::SpectralResidual residual =
+    swm::measureSpectralResidual(s.mesh.points, points, s.graph, s.patches, {}, layout);
+  const swm::ExtractionResult intact = swm::correlateWatermark(residual, chips, layout);
+  ASSERT_EQ(intact.bits.size(), 24u + swm::ChecksumBits);
+  EXPECT_EQ(intact.message, s.message);
+  EXPECT_EQ(intact.bits, swm::withChecksum(s.message));
+  EXPECT_TRUE(intact.detected);
+  EXPECT_TRUE(intact.verified);
+  // Negating every chip of one bit, in every patch and axis, flips that bit alone after
+  // decoding: still detected, no longer verified. Once for a message bit, once for a checksum
+  // bit.
+  for (const Index flipped : { Index(5), Index(24 + 3) })
+  {
+    swm::SpectralResidual changed = residual;
+    for (Eigen::MatrixXd& r : changed.coefficients)
+    {
+      for (Index k = 0; k < layout.bandLength(); ++k)
+      {
+        if (layout.bitOfChip(k) == flipped)
+        {
+          r.row(k) *= -1.0;
+        }
+      }
+    }
+    const swm::ExtractionResult r = swm::correlateWatermark(changed, chips, layout);
+    EXPECT_EQ(bitErrors(r.bits, intact.bits), 1);
+    EXPECT_TRUE(r.detected);
+    EXPECT_FALSE(r.verified) << "bit " << flipped;
+  }
+  // Another key is neither detected nor verified; a layout without a checksum never verifies.
+  EXPECT_FALSE(
+    swm::correlateWatermark(residual, swm::ChipSequence("another key"), layout).verified);
+  EXPECT_FALSE(extract(s.points, "extraction key").verified);
+}
+
 TEST(Extraction, SurvivesNoiseSmoothingAndQuantisation)
 {
   const Watermarked& s = scene();

@@ -30,3 +30,50 @@ TEST(Message, BadMessagesAreErrors)
     EXPECT_NE(std::string(e.what()).find("'z' at position 4"), std::string::npos) << e.what();
   }
 }
+
+TEST(Message, TheChecksumCatchesEveryErrorOfUpToThreeBits)
+{
+  const swm::Bits message = swm::parseMessage("0x0123456789abcdef");
+  const swm::Bits payload = swm::withChecksum(message);
+  ASSERT_EQ(payload.size(), 64u + swm::ChecksumBits);
+  EXPECT_TRUE(swm::checksumMatches(payload));
+  // CRC-16/CCITT-FALSE of the ASCII "123456789" is 0x29B1, its published check value.
+  swm::Bits ascii;
+  for (const char c : std::string("123456789"))
+  {
+    for (int i = 7; i >= 0; --i)
+    {
+      ascii.push_back((c >> i) & 1);
+    }
+  }
+  EXPECT_EQ(swm::formatHex(swm::checksum(ascii)), "0x29b1");
+  const size_t n = payload.size();
+  size_t missed = 0;
+  for (size_t a = 0; a < n; ++a)
+  {
+    for (size_t b = a; b < n; ++b)
+    {
+      for (size_t c = b; c < n; ++c)
+      {
+        // a == b == c is one flipped bit, a < b == c two, and a < b < c three.
+        if (a == b && b != c)
+        {
+          continue;
+        }
+        swm::Bits changed = payload;
+        changed[a] = !changed[a];
+        if (b != a)
+        {
+          changed[b] = !changed[b];
+        }
+        if (c != b)
+        {
+          changed[c] = !changed[c];
+        }
+        missed += swm::checksumMatches(changed) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(missed, 0u);
+  EXPECT_FALSE(swm::checksumMatches(swm::Bits(swm::ChecksumBits, true)));
+}

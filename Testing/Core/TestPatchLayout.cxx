@@ -62,9 +62,11 @@ struct Fixture
     , graph(MeshGraph::fromPolygons(mesh.points, mesh.polygons))
   {
   }
-  PatchLayout patches(Index size, Index maximum = 0, Index s0 = -1, Index s1 = -1) const
+  PatchLayout patches(
+    Index size, Index maximum = 0, Index s0 = -1, Index s1 = -1, bool partition = false) const
   {
     PatchOptions options;
+    options.partition = partition;
     options.patchSize = size;
     options.maximumNumberOfPatches = maximum;
     options.seeds[0] = s0;
@@ -88,6 +90,97 @@ TEST(PatchLayout, TorusIsTiledByEqualDisjointConnectedPatches)
   expectDisjointAndConnected(torus.graph, layout);
   EXPECT_TRUE(layout.warnings.empty());
   EXPECT_GT(layout.latticeSpacing, 0.0);
+}
+
+/// Every vertex of a component that holds a centre is in exactly one patch, and every patch has
+/// from `size` to `most` vertices.
+void expectPartition(const MeshGraph& graph, const PatchLayout& layout, Index size, Index most)
+{
+  expectDisjointAndConnected(graph, layout);
+  const std::vector<Index> label = graph.componentLabels();
+  std::set<Index> covered;
+  for (const Index c : layout.centers)
+  {
+    covered.insert(label[c]);
+  }
+  const std::vector<Index> ids = layout.patchIds(graph.numberOfVertices());
+  for (Index v = 0; v < graph.numberOfVertices(); ++v)
+  {
+    EXPECT_EQ(ids[v] >= 0, covered.count(label[v]) > 0) << "vertex " << v;
+  }
+  for (const auto& patch : layout.vertices)
+  {
+    EXPECT_GE(static_cast<Index>(patch.size()), size);
+    EXPECT_LE(static_cast<Index>(patch.size()), most);
+  }
+}
+
+TEST(PatchLayout, PartitionPutsEveryVertexInExactlyOnePatchOfBoundedSize)
+{
+  const Fixture torus(swm::testing::torus(96, 32));
+  const PatchLayout discs = torus.patches(150);
+  const PatchLayout cells = torus.patches(150, 0, -1, -1, true);
+  // The same centres; the cells add what the discs leave out.
+  EXPECT_EQ(cells.centers, discs.centers);
+  expectPartition(torus.graph, cells, 150, 300);
+  const PatchLayout again = torus.patches(150, 0, -1, -1, true);
+  EXPECT_EQ(again.vertices, cells.vertices);
+  // An irregular mesh, its seeds given.
+  const Fixture irregular(swm::testing::irregularTorus(80, 30));
+  expectPartition(irregular.graph, irregular.patches(200, 0, 7, 900, true), 200, 500);
+}
+
+TEST(PatchLayout, PartitionCoversHolesComponentsAndNonManifoldVertices)
+{
+  // A grid with a hole, and two grids that share one corner vertex (a non-manifold vertex),
+  // beside a component too small for a patch.
+  swm::SurfaceMesh holed;
+  const swm::SurfaceMesh quads = swm::testing::grid(40, 40, true);
+  holed.points = quads.points;
+  for (Index f = 0; f < quads.polygons.size(); ++f)
+  {
+    if (f % 39 >= 15 && f % 39 < 25 && f / 39 >= 15 && f / 39 < 25)
+    {
+      continue;
+    }
+    const Index* q = quads.polygons.connectivity.data() + quads.polygons.offsets[f];
+    holed.polygons.add({ q[0], q[1], q[2], q[3] });
+  }
+  swm::SurfaceMesh bowtie =
+    swm::testing::disjointUnion(swm::testing::grid(30, 30), swm::testing::grid(30, 30), 29.0);
+  // The second grid's first vertex lies on the first grid's vertex (29, 0): merge them, which
+  // leaves the second grid's own copy an isolated vertex.
+  const Index shared = 29;
+  for (Index& v : bowtie.polygons.connectivity)
+  {
+    v = v == 30 * 30 ? shared : v;
+  }
+  const swm::SurfaceMesh& merged = bowtie;
+  const Fixture all(swm::testing::disjointUnion(
+    swm::testing::disjointUnion(holed, merged, 100.0), swm::testing::grid(6, 6), 300.0));
+  const PatchLayout layout = all.patches(120, 0, -1, -1, true);
+  expectPartition(all.graph, layout, 120, 360);
+  const std::vector<Index> ids = layout.patchIds(all.graph.numberOfVertices());
+  EXPECT_GE(ids[1600 + shared], 0) << "the non-manifold vertex is in a patch";
+  EXPECT_EQ(ids.back(), -1) << "the 36-vertex component is too small for a patch";
+}
+
+TEST(PatchLayout, AutomaticPatchSizeKeepsComponentsUpToTheLimitWhole)
+{
+  const Fixture torus(swm::testing::torus(96, 32));
+  EXPECT_EQ(swm::automaticPatchSize(torus.graph), 96 * 32);
+  const PatchLayout whole = torus.patches(swm::automaticPatchSize(torus.graph), 0, -1, -1, true);
+  ASSERT_EQ(whole.size(), 1);
+  EXPECT_EQ(whole.vertices[0].size(), 96u * 32u);
+  EXPECT_TRUE(whole.warnings.empty());
+  // Above the limit, cells of the limit to twice it.
+  EXPECT_EQ(swm::automaticPatchSize(torus.graph, 1000), 1000);
+  expectPartition(torus.graph,
+    torus.patches(swm::automaticPatchSize(torus.graph, 1000), 0, -1, -1, true), 1000, 2000);
+  // The largest component sets the size; smaller ones carry nothing.
+  const Fixture mixed(
+    swm::testing::disjointUnion(swm::testing::torus(48, 16), swm::testing::grid(5, 5), 20.0));
+  EXPECT_EQ(swm::automaticPatchSize(mixed.graph), 48 * 16);
 }
 
 TEST(PatchLayout, SameInputGivesSamePatches)

@@ -271,8 +271,11 @@ TEST(SpectralWatermarkEmbed, BadParametersAreClearErrors)
   vtkSmartPointer<vtkPolyData> bunny =
     swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
   const std::string capacity = embed(bunny, 300, "k", "0xffffffffffffffff", 10, 0.001).errors;
-  EXPECT_NE(capacity.find("at most 29 bits fit at this chip rate"), std::string::npos) << capacity;
-  EXPECT_NE(capacity.find("64 bits at chip rate 4 or less"), std::string::npos) << capacity;
+  // 318 coefficients: 31 payload bits at chip rate 10, of which 16 are the checksum's.
+  EXPECT_NE(capacity.find("(and 16 of its checksum) at chip rate 10 needs 800"), std::string::npos)
+    << capacity;
+  EXPECT_NE(capacity.find("at most 15 bits fit at this chip rate"), std::string::npos) << capacity;
+  EXPECT_NE(capacity.find("64 bits at chip rate 3 or less"), std::string::npos) << capacity;
   EXPECT_NE(embed(bunny, 500, "", "0xff", 2, 0.001).errors.find("no Key"), std::string::npos);
   EXPECT_NE(embed(bunny, 500, "k", "", 2, 0.001).errors.find("no Message"), std::string::npos);
   EXPECT_NE(

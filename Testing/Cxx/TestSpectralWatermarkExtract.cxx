@@ -86,8 +86,10 @@ TEST(SpectralWatermarkExtract, BunnyRoundTripTableAndResidual)
   ASSERT_EQ(found.errors, "");
   EXPECT_EQ(found.message, BunnyMessage);
   EXPECT_TRUE(found.detected);
-  ASSERT_EQ(found.table->GetNumberOfRows(), 64);
-  for (const char* column : { "Bit", "Value", "Correlation", "Confidence" })
+  EXPECT_TRUE(found.verified);
+  // A row per payload bit: the 64 of the message, then the 16 of its checksum.
+  ASSERT_EQ(found.table->GetNumberOfRows(), 64 + 16);
+  for (const char* column : { "Bit", "Value", "Checksum", "Correlation", "Confidence" })
   {
     ASSERT_NE(found.table->GetColumnByName(column), nullptr) << column;
   }
@@ -172,6 +174,7 @@ TEST(SpectralWatermarkExtract, WrongKeysAndTheOriginalAreNotDetected)
     int detections = 0;
     int belowPercent = 0;
     int belowTenth = 0;
+    int verifications = 0;
     double meanScore = 0.0;
     for (int k = 0; k < keys; ++k)
     {
@@ -180,6 +183,7 @@ TEST(SpectralWatermarkExtract, WrongKeysAndTheOriginalAreNotDetected)
       const Extracted found = swmtest::readExtraction(filter, catcher);
       ASSERT_EQ(found.errors, "");
       detections += found.detected ? 1 : 0;
+      verifications += found.verified ? 1 : 0;
       belowPercent += found.log10FalseAlarm <= -2.0 ? 1 : 0;
       belowTenth += found.log10FalseAlarm <= -1.0 ? 1 : 0;
       meanScore += found.score / keys;
@@ -189,6 +193,7 @@ TEST(SpectralWatermarkExtract, WrongKeysAndTheOriginalAreNotDetected)
               << " detections at 1e-6, " << belowPercent << " with P <= 0.01, " << belowTenth
               << " with P <= 0.1, mean score " << meanScore << "\n";
     EXPECT_EQ(detections, 0) << what;
+    EXPECT_EQ(verifications, 0) << what;
     EXPECT_LE(belowPercent, 0.01 * keys + 3.0 * std::sqrt(0.01 * 0.99 * keys)) << what;
     EXPECT_LE(belowTenth, 0.1 * keys + 3.0 * std::sqrt(0.1 * 0.9 * keys)) << what;
     // Var(score) <= 2 / 64 per key; four standard errors of the mean.
@@ -269,30 +274,39 @@ TEST(SpectralWatermarkExtract, BadInputsAreClearErrors)
   stripped->GetFieldData()->RemoveArray("WatermarkChipRate");
   EXPECT_NE(swmtest::extract(stripped, b.watermarked, "bunny key").errors.find("WatermarkChipRate"),
     std::string::npos);
-  auto future = vtkSmartPointer<vtkPolyData>::New();
-  future->DeepCopy(b.reference);
-  future->GetFieldData()->GetArray("WatermarkFormatVersion")->SetTuple1(0, 3);
-  EXPECT_NE(swmtest::extract(future, b.watermarked, "bunny key").errors.find("format version 3"),
-    std::string::npos);
-  // Version 2 records a method; without one, or with one under version 1, it is damaged.
-  future->GetFieldData()->GetArray("WatermarkFormatVersion")->SetTuple1(0, 2);
+  // A future version; a reference of ours is version 3, with a method and a checksum.
+  const auto edited =
+    [&](double version, const char* remove, const char* name = nullptr, int value = 0)
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(b.reference);
+    copy->GetFieldData()->GetArray("WatermarkFormatVersion")->SetTuple1(0, version);
+    if (remove)
+    {
+      copy->GetFieldData()->RemoveArray(remove);
+    }
+    if (name)
+    {
+      copy->GetFieldData()->GetArray(name)->SetTuple1(0, value);
+    }
+    return swmtest::extract(copy, b.watermarked, "bunny key").errors;
+  };
+  ASSERT_EQ(
+    vtkIntArray::SafeDownCast(b.reference->GetFieldData()->GetArray("WatermarkFormatVersion"))
+      ->GetValue(0),
+    3);
+  EXPECT_NE(edited(4, nullptr).find("format version 4"), std::string::npos) << edited(4, nullptr);
   EXPECT_NE(
-    swmtest::extract(future, b.watermarked, "bunny key").errors.find("no field WatermarkMethod"),
-    std::string::npos)
-    << swmtest::extract(future, b.watermarked, "bunny key").errors;
-  auto mislabelled = vtkSmartPointer<vtkPolyData>::New();
-  mislabelled->DeepCopy(b.reference);
-  auto method = vtkSmartPointer<vtkIntArray>::New();
-  method->SetName("WatermarkMethod");
-  method->InsertNextValue(1);
-  mislabelled->GetFieldData()->AddArray(method);
-  EXPECT_NE(swmtest::extract(mislabelled, b.watermarked, "bunny key").errors.find("it is damaged"),
-    std::string::npos);
-  future->GetFieldData()->AddArray(method);
-  method->SetValue(0, 7);
+    edited(3, "WatermarkChecksumBits").find("no field WatermarkChecksumBits"), std::string::npos);
+  EXPECT_NE(edited(3, "WatermarkMethod").find("no field WatermarkMethod"), std::string::npos);
   EXPECT_NE(
-    swmtest::extract(future, b.watermarked, "bunny key").errors.find("records the method 7"),
-    std::string::npos);
+    edited(3, nullptr, "WatermarkChecksumBits", 8).find("checksum of 8 bits"), std::string::npos);
+  EXPECT_NE(
+    edited(3, nullptr, "WatermarkMethod", 7).find("records the method 7"), std::string::npos);
+  // Version 2 records the paper's method only; version 1 neither a method nor a checksum.
+  EXPECT_NE(edited(2, nullptr).find("records the method 0"), std::string::npos);
+  EXPECT_NE(edited(1, nullptr).find("it is damaged"), std::string::npos);
+  EXPECT_NE(edited(1, "WatermarkMethod").find("it is damaged"), std::string::npos);
   // A reference of our method is not read with the paper's.
   const swmtest::Extracted refused = swmtest::extract(
     b.reference, b.watermarked, "bunny key", 0, vtkSpectralWatermarkAlgorithm::METHOD_OHBUCHI2002);

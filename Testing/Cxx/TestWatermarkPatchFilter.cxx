@@ -36,10 +36,12 @@ struct PatchResult
 };
 
 PatchResult runPatches(vtkPolyData* mesh, vtkIdType patchSize, vtkIdType seed0 = -1,
-  vtkIdType seed1 = -1, vtkIdType maximum = 0)
+  vtkIdType seed1 = -1, vtkIdType maximum = 0,
+  int method = vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK)
 {
   auto filter = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
   filter->SetInputData(mesh);
+  filter->SetMethod(method);
   filter->SetPatchSize(patchSize);
   filter->SetSeedIds(seed0, seed1);
   filter->SetMaximumNumberOfPatches(maximum);
@@ -142,6 +144,23 @@ double relativeSpread(const std::vector<vtkIdType>& sizes)
   return static_cast<double>(*largest - *smallest) / static_cast<double>(*smallest);
 }
 
+/// Every vertex of a one-component mesh is in a patch, and every patch holds from `size` to
+/// `spread` times that many vertices.
+void expectPartition(vtkPolyData* mesh, const PatchResult& result, vtkIdType size, double spread)
+{
+  ASSERT_EQ(result.errors, "");
+  expectValidPatches(mesh, result);
+  for (const vtkIdType id : result.patchIds)
+  {
+    ASSERT_GE(id, 0);
+  }
+  for (const vtkIdType patch : result.sizes)
+  {
+    EXPECT_GE(patch, size);
+    EXPECT_LE(static_cast<double>(patch), spread * static_cast<double>(size));
+  }
+}
+
 } // namespace
 
 TEST(WatermarkPatchFilter, LargeBunnyHasPatchesOf7000LikeThePapersHorse)
@@ -149,7 +168,8 @@ TEST(WatermarkPatchFilter, LargeBunnyHasPatchesOf7000LikeThePapersHorse)
   vtkSmartPointer<vtkPolyData> large =
     swmtest::readMesh(swmtest::dataFile("bunny_closed_34835v.off"));
   ASSERT_EQ(large->GetNumberOfPoints(), 34835);
-  const PatchResult result = runPatches(large, 7000);
+  const PatchResult result =
+    runPatches(large, 7000, -1, -1, 0, vtkSpectralWatermarkAlgorithm::METHOD_OHBUCHI2002);
   ASSERT_EQ(result.errors, "");
   // Ohbuchi et al. made 5 patches of 7011 to 7073 vertices on the 48,485-vertex horse, a spread
   // of 0.9%. On the bunny the lattice fits 3 of them (60% of its vertices; 72% on the horse).
@@ -164,9 +184,16 @@ TEST(WatermarkPatchFilter, LargeBunnyHasPatchesOf7000LikeThePapersHorse)
   expectInputUnchanged(large, result.output);
   EXPECT_STREQ(result.output->GetPointData()->GetScalars()->GetName(), "PatchId");
 
-  const PatchResult again = runPatches(large, 7000);
+  const PatchResult again =
+    runPatches(large, 7000, -1, -1, 0, vtkSpectralWatermarkAlgorithm::METHOD_OHBUCHI2002);
   EXPECT_EQ(again.centers, result.centers);
   EXPECT_EQ(again.patchIds, result.patchIds);
+
+  // The default method keeps the centres and gives each patch its whole cell: every vertex is
+  // in a patch, and the cells hold 7000 to 2.6 times that.
+  const PatchResult cells = runPatches(large, 7000);
+  EXPECT_EQ(cells.centers, result.centers);
+  expectPartition(large, cells, 7000, 2.6);
 }
 
 TEST(WatermarkPatchFilter, ClosedBunnyIsCoveredBySmallPatches)
@@ -178,12 +205,8 @@ TEST(WatermarkPatchFilter, ClosedBunnyIsCoveredBySmallPatches)
   ASSERT_EQ(result.errors, "");
   // A hexagonal packing of equal discs covers 90.7% of a plane; ask for three quarters.
   ASSERT_GE(static_cast<double>(result.centers.size()) * 400.0, 0.75 * 34835.0);
-  EXPECT_LT(relativeSpread(result.sizes), 0.01);
-  for (const vtkIdType size : result.sizes)
-  {
-    EXPECT_GE(size, 400);
-  }
-  expectValidPatches(bunny, result);
+  // The cells around those discs cover every vertex, with 400 to 1.8 times that each.
+  expectPartition(bunny, result, 400, 1.8);
   expectInputUnchanged(bunny, result.output);
   const PatchResult again = runPatches(bunny, 400);
   EXPECT_EQ(again.centers, result.centers);
@@ -285,6 +308,27 @@ TEST(WatermarkPatchFilter, MeshSmallerThanPatchSizeWarns)
   EXPECT_NE(result.warnings.find("fewer than the patch size"), std::string::npos);
   ASSERT_GE(result.centers.size(), 1u);
   expectValidPatches(bunny, result);
+}
+
+TEST(WatermarkPatchFilter, TheDefaultPatchSizeFollowsTheMesh)
+{
+  // 453 vertices: one patch, the whole mesh, and no warning.
+  vtkSmartPointer<vtkPolyData> bunny = swmtest::readMesh(swmtest::dataFile("bun_zipper_res4.ply"));
+  const PatchResult whole = runPatches(bunny, 0);
+  ASSERT_EQ(whole.errors, "");
+  EXPECT_EQ(whole.warnings, "");
+  ASSERT_EQ(whole.sizes.size(), 1u);
+  EXPECT_EQ(whole.sizes[0], 453);
+  // 34,835 vertices: cells of at least 10,000 that cover it.
+  vtkSmartPointer<vtkPolyData> large =
+    swmtest::readMesh(swmtest::dataFile("bunny_closed_34835v.off"));
+  const PatchResult cells = runPatches(large, 0);
+  ASSERT_GE(cells.sizes.size(), 2u);
+  expectPartition(large, cells, 10000, 2.6);
+  for (const vtkIdType bad : { 1, 2 })
+  {
+    EXPECT_NE(runPatches(bunny, bad).errors.find("too small"), std::string::npos) << bad;
+  }
 }
 
 namespace

@@ -163,6 +163,7 @@ struct Extracted
   std::string message;
   std::string bits;
   bool detected = false;
+  bool verified = false;
   double score = 0.0;
   double log10FalseAlarm = 0.0;
   std::string errors;
@@ -186,6 +187,7 @@ inline Extracted readExtraction(vtkSpectralWatermarkExtract* filter, const Messa
     result.message = fields->GetAbstractArray("Message")->GetVariantValue(0).ToString();
     result.bits = fields->GetAbstractArray("Bits")->GetVariantValue(0).ToString();
     result.detected = fields->GetArray("Detected")->GetTuple1(0) != 0;
+    result.verified = fields->GetArray("Verified")->GetTuple1(0) != 0;
     result.score = fields->GetArray("DetectionScore")->GetTuple1(0);
     result.log10FalseAlarm = fields->GetArray("Log10FalseAlarmProbability")->GetTuple1(0);
   }
@@ -216,6 +218,7 @@ inline void expectNoDetection(const Extracted& found, const std::string& what)
 {
   EXPECT_TRUE(found.ran) << what << ": the extraction did not run: " << found.errors;
   EXPECT_FALSE(found.detected) << what;
+  EXPECT_FALSE(found.verified) << what;
 }
 
 /// RMS distance between corresponding points of two meshes with the same points.

@@ -29,10 +29,11 @@ centers = mesh.GetFieldData().GetArray("PatchCenterIds")
 check(sizes is not None and centers is not None, 'sizes is not None and centers is not None')
 count = sizes.GetNumberOfTuples()
 check(count >= 8, count)
-check(all(sizes.GetValue(p) == 300 for p in range(count)), 'all(sizes.GetValue(p) == 300 for p in range(count))')
+check(all(sizes.GetValue(p) >= 300 for p in range(count)), 'all(sizes.GetValue(p) >= 300 for p in range(count))')
+# The patches partition the bunny: every vertex is in one.
 ids = mesh.GetPointData().GetArray("PatchId")
 members = sum(1 for i in range(ids.GetNumberOfTuples()) if ids.GetValue(i) >= 0)
-check(members == 300 * count, members)
+check(members == 3485 and sum(sizes.GetValue(p) for p in range(count)) == 3485, members)
 # Beside the VTK application's own module: the two share one VTK.
 import vtk  # noqa: E402
 

@@ -37,7 +37,8 @@ centers = mesh.GetFieldData().GetArray("PatchCenterIds")
 check(centers is not None, 'centers is not None')
 check(centers.GetNumberOfTuples() >= 8, centers.GetNumberOfTuples())
 check(centers.GetValue(0) == 10, centers.GetValue(0))
-check(patches.PointData["PatchId"].GetRange() == (-1.0, centers.GetNumberOfTuples() - 1.0), 'patches.PointData["PatchId"].GetRange() == (-1.0, centers.GetNumberOfTuples() - 1.0)')
+# The patches partition the bunny, so no vertex is outside them (-1).
+check(patches.PointData["PatchId"].GetRange() == (0.0, centers.GetNumberOfTuples() - 1.0), 'patches.PointData["PatchId"].GetRange() == (0.0, centers.GetNumberOfTuples() - 1.0)')
 print(centers.GetNumberOfTuples(), "patches through the ParaView proxy")
 
 # Spectral Watermark Embed, with both output ports.
@@ -54,7 +55,7 @@ check(watermarked.GetPointData().GetArray("PatchId") is None, "the published mes
 check(watermarked.GetFieldData().GetArray("PatchCenterIds") is None, 'watermarked.GetFieldData().GetArray("PatchCenterIds") is None')
 check(reference.GetFieldData().GetArray("WatermarkMessageLength").GetValue(0) == 24, 'reference.GetFieldData().GetArray("WatermarkMessageLength").GetValue(0) == 24')
 moved = sum(1 for i in range(3485) if watermarked.GetPoint(i) != reference.GetPoint(i))
-check(moved == 300 * centers.GetNumberOfTuples(), moved)
+check(moved == 3485, moved)  # every vertex is in a patch, and every patch vertex moves
 print("Spectral Watermark Embed moved", moved, "vertices; reference has",
       reference.GetFieldData().GetNumberOfArrays(), "field arrays")
 
@@ -101,9 +102,11 @@ fields = suspect.GetFieldData()
 check(fields.GetAbstractArray("Message").GetValue(0) == "0xc0ffee", fields.GetAbstractArray("Message").GetValue(0))
 check(fields.GetArray("Detected").GetValue(0) == 1, 'fields.GetArray("Detected").GetValue(0) == 1')
 check(fields.GetArray("BitErrors").GetValue(0) == 0, 'fields.GetArray("BitErrors").GetValue(0) == 0')
+check(fields.GetArray("Verified").GetValue(0) == 1, 'fields.GetArray("Verified").GetValue(0) == 1')
 check(suspect.GetPointData().GetArray("WatermarkResidual") is not None, 'suspect.GetPointData().GetArray("WatermarkResidual") is not None')
 bits = servermanager.Fetch(extract, idx=1)
-check(bits.IsA("vtkTable") and bits.GetNumberOfRows() == 24, bits.GetNumberOfRows())
+# A row per payload bit: the 24 of the message, then the 16 of its checksum.
+check(bits.IsA("vtkTable") and bits.GetNumberOfRows() == 24 + 16, bits.GetNumberOfRows())
 check(bits.GetColumnByName("Confidence") is not None, 'bits.GetColumnByName("Confidence") is not None')
 extract.Key = "wrong key"
 extract.UpdatePipeline()

@@ -51,8 +51,17 @@ attacked = swm.attack(swm.attack(watermarked, "noise", amplitude=0.002, seed=3),
                       "similarity", seed=5)
 found = swm.extract(reference, attacked, key="python key", expected="0xbadc0ffee")
 check(found["message"] == "0xbadc0ffee", found)
-check(found["bit_errors"] == 0 and found["detected"], found)
-check(not swm.extract(reference, attacked, key="other key")["detected"], 'not swm.extract(reference, attacked, key="other key")["detected"]')
+check(found["bit_errors"] == 0 and found["detected"] and found["verified"], found)
+wrong = swm.extract(reference, attacked, key="other key")
+check(not wrong["detected"] and not wrong["verified"], wrong)
+
+# A target visibility instead of a strength: met to 0.5%, and the reference records the strength.
+targeted, targeted_reference = swm.embed(bunny, key="python key", message="0xbadc0ffee",
+                                         target_mrms=0.00019)
+mrms = swm.distortion(bunny, targeted, msdm2=False)["mrms"]
+check(abs(mrms / 0.00019 - 1) < 0.005, mrms)
+check(targeted_reference.GetFieldData().GetArray("WatermarkStrength").GetValue(0) != 0.001,
+      "the reference records the strength the target took")
 remeshed = swm.attack(watermarked, "simplify", ratio=0.5)
 found = swm.extract(reference, remeshed, key="python key", expected="0xbadc0ffee")
 check(found["bit_errors"] <= 2, found)

@@ -455,7 +455,7 @@ PatchLayout wholeComponents(const std::vector<Point3>& points, const MeshGraph& 
   {
     layout.centers.resize(options.maximumNumberOfPatches);
   }
-  PatchLayout grown = growPatches(graph, layout.centers, options.patchSize);
+  PatchLayout grown = growPatches(graph, layout.centers, usable);
   layout.vertices = std::move(grown.vertices);
   layout.warnings.push_back("the mesh has " + std::to_string(usable) +
     " vertices in its polygons, fewer than the patch size " + std::to_string(options.patchSize) +
@@ -464,6 +464,16 @@ PatchLayout wholeComponents(const std::vector<Point3>& points, const MeshGraph& 
 }
 
 } // namespace
+
+Index automaticPatchSize(const MeshGraph& graph, Index wholeDomain)
+{
+  Index largest = 0;
+  for (const Component& c : connectedComponents(graph))
+  {
+    largest = std::max(largest, static_cast<Index>(c.vertices.size()));
+  }
+  return std::max<Index>(3, std::min(largest, wholeDomain));
+}
 
 PatchLayout buildPatches(
   const std::vector<Point3>& points, const MeshGraph& graph, const PatchOptions& options)
@@ -534,7 +544,8 @@ PatchLayout buildPatches(
   {
     centers.resize(options.maximumNumberOfPatches);
   }
-  PatchLayout grown = growPatches(graph, centers, options.patchSize);
+  PatchLayout grown =
+    growPatches(graph, centers, options.partition ? graph.numberOfVertices() : options.patchSize);
   layout.centers = std::move(grown.centers);
   layout.vertices = std::move(grown.vertices);
   if (layout.centers.empty())

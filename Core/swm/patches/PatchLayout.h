@@ -14,8 +14,8 @@ namespace swm
 /// What buildPatches() is asked for.
 struct PatchOptions
 {
-  /// Lower bound on the vertices of each patch; every patch gets exactly this many, except on
-  /// meshes smaller than it (see buildPatches()).
+  /// Lower bound on the vertices of each patch. Without `partition`, every patch gets exactly
+  /// this many, except on meshes smaller than it (see buildPatches()).
   Index patchSize = 1000;
   /// 0 keeps every patch that fits.
   Index maximumNumberOfPatches = 0;
@@ -25,7 +25,25 @@ struct PatchOptions
   /// spacing, as the paper does (Method::Ohbuchi2002); otherwise seeds[1] only sets the
   /// direction of the first edge, and the spacing follows from the patch size.
   bool seedsAreCenters = false;
+  /// Make each patch its centre's whole geodesic Voronoi cell, so that the patches partition
+  /// every component that holds a centre (Method::SpectralWatermark). Otherwise each patch is
+  /// the disc of the patchSize vertices nearest its centre, as in the paper, and the rest of the
+  /// surface carries nothing.
+  bool partition = false;
 };
+
+/// Vertices up to which automaticPatchSize() keeps a connected component whole: one domain.
+constexpr Index WholeDomainVertices = 10000;
+
+/**
+ * The patch size the layout gets when the user gives none: the vertices of the largest
+ * connected component that has a polygon, capped at `wholeDomain`. With `partition`, a
+ * component of up to that many vertices is then one patch, and larger ones are cut into cells
+ * of at least `wholeDomain`; components smaller than the size carry nothing. Whole domains put the
+ * message in the lowest frequencies of the whole shape, which smoothing, simplification and
+ * remeshing keep best.
+ */
+Index automaticPatchSize(const MeshGraph& graph, Index wholeDomain = WholeDomainVertices);
 
 /// Disjoint, connected patches and their centres.
 struct PatchLayout
@@ -57,10 +75,10 @@ struct PatchLayout
  * tried, and the one that fits most patches is kept.
  *
  * Each patch is the `patchSize` vertices nearest to its centre inside the centre's geodesic
- * Voronoi cell, so patches are disjoint and connected. Cells too small for a patch give up their
- * centre, smallest first, until every remaining cell is large enough. Components smaller than
- * `patchSize` get no patch, unless the whole mesh is: then each component is one patch, with a
- * warning.
+ * Voronoi cell, or with `partition` the whole cell, so patches are disjoint and connected. Cells
+ * too small for a patch give up their centre, smallest first, until every remaining cell is large
+ * enough. Components smaller than `patchSize` get no patch, unless the whole mesh is: then each
+ * component is one patch, with a warning.
  *
  * With seedsAreCenters and user seeds, the first edge is seeds[0] to seeds[1] and its length is
  * the spacing, tried once; it throws swm::Error when either seed's cell is too small for a patch.
@@ -77,7 +95,8 @@ PatchLayout buildPatches(
 /**
  * Grows the patches of the given centres as buildPatches() does, without laying a lattice or
  * dropping centres: patch i holds the `patchSize` vertices nearest centres[i] in its Voronoi
- * cell, or fewer when the cell is smaller.
+ * cell, or fewer when the cell is smaller (a patch size of at least the vertex count gives the
+ * whole cells).
  */
 PatchLayout growPatches(const MeshGraph& graph, const std::vector<Index>& centers, Index patchSize);
 

@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "swm/watermark/Embedding.h"
 
+#include "swm/metrics/SurfaceDistance.h"
+
+#include <algorithm>
+#include <cmath>
 #include <unordered_map>
 
 namespace swm
@@ -77,7 +81,12 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
   {
     throw Error("the watermark amplitude must be positive");
   }
+  if (layout.checksumBits != 0 && layout.checksumBits != ChecksumBits)
+  {
+    throw Error("the checksum has " + std::to_string(ChecksumBits) + " bits or none");
+  }
   checkCapacity(layout, patches);
+  const Bits payload = layout.checksumBits > 0 ? withChecksum(message) : message;
   checkPatchesConnected(graph, patches);
 
   EmbeddingResult result;
@@ -103,7 +112,7 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
         Eigen::VectorXd coefficients(length);
         for (Index k = 0; k < length; ++k)
         {
-          const double bit = message[layout.bitOfChip(k)] ? 1.0 : -1.0;
+          const double bit = payload[layout.bitOfChip(k)] ? 1.0 : -1.0;
           coefficients[k] = layout.alpha * bit * sequence[k];
         }
         displacement.col(axis) = w.asDiagonal() * (band * coefficients);
@@ -120,6 +129,56 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
       result.patches[p].highestEigenvalue = spectrum.values[spectrum.size() - 1];
     });
   return result;
+}
+
+std::vector<Point3> scaledDisplacement(
+  const std::vector<Point3>& original, const std::vector<Point3>& watermarked, double scale)
+{
+  if (original.size() != watermarked.size())
+  {
+    throw Error("the watermarked mesh has another number of points than the original");
+  }
+  std::vector<Point3> result(original.size());
+  for (size_t i = 0; i < original.size(); ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      result[i][a] = original[i][a] + scale * (watermarked[i][a] - original[i][a]);
+    }
+  }
+  return result;
+}
+
+double scaleForTargetMRMS(const SurfaceMesh& original, const std::vector<Point3>& watermarked,
+  double target, double tolerance, const Execution& execution)
+{
+  if (!(target > 0.0) || !std::isfinite(target))
+  {
+    throw Error("the target MRMS must be a positive fraction of the bounding-box diagonal");
+  }
+  if (original.points.size() != watermarked.size() ||
+    std::equal(original.points.begin(), original.points.end(), watermarked.begin()))
+  {
+    throw Error("the watermark moves no vertex, so no strength reaches the target MRMS");
+  }
+  SurfaceDistanceOptions options;
+  options.execution.threads = execution.threads;
+  SurfaceMesh moved;
+  moved.polygons = original.polygons;
+  const auto mrmsAt = [&](double scale)
+  {
+    moved.points = scaledDisplacement(original.points, watermarked, scale);
+    return surfaceDistance(original, moved, options).relativeMRMS();
+  };
+  double scale = 1.0;
+  double value = mrmsAt(scale);
+  // MRMS is nearly proportional to the scale: each step rescales by the remaining ratio.
+  for (int step = 0; step < 6 && std::abs(value / target - 1.0) > tolerance; ++step)
+  {
+    scale *= target / value;
+    value = mrmsAt(scale);
+  }
+  return scale;
 }
 
 } // namespace swm

@@ -4,6 +4,7 @@
 #define swm_Embedding_h
 
 #include "swm/Parallel.h"
+#include "swm/Types.h"
 #include "swm/spectrum/Spectrum.h"
 #include "swm/watermark/ChipSequence.h"
 #include "swm/watermark/Message.h"
@@ -60,6 +61,21 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
   const std::vector<std::vector<Index>>& patches, const Bits& message, const ChipSequence& chips,
   const WatermarkLayout& layout, const Execution& execution = {},
   const SpectrumSolver& solver = defaultSpectrumSolver());
+
+/**
+ * The factor by which to scale a watermark's displacement (`watermarked` minus the original's
+ * points) for its MRMS, surfaceDistance().relativeMRMS() against `original`, to come within
+ * `tolerance` (relative) of `target` (a fraction of the bounding-box diagonal). Embedding is
+ * linear in alpha, so scaling the displacement is embedding at the scaled strength; MRMS grows
+ * almost linearly with it, and secant steps on the measured value settle it in two or three
+ * measurements. Throws swm::Error for a target that is not positive or a displacement of zero.
+ */
+double scaleForTargetMRMS(const SurfaceMesh& original, const std::vector<Point3>& watermarked,
+  double target, double tolerance = 0.005, const Execution& execution = {});
+
+/// The original's points plus `scale` times the displacement to `watermarked`.
+std::vector<Point3> scaledDisplacement(
+  const std::vector<Point3>& original, const std::vector<Point3>& watermarked, double scale);
 
 /// Rings of a patch's border over which synthesis fades the displacement in.
 constexpr Index SeamTaperRings = 2;

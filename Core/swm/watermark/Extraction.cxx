@@ -132,14 +132,45 @@ SpectralResidual measureSpectralResidual(const std::vector<Point3>& reference,
   return residual;
 }
 
+namespace
+{
+
+/// Each patch's weight: its coverage, times the share of its band's energy an intact watermark
+/// would explain (alpha^2 per term), so that a patch drowned by its attack, or by a crop's
+/// crosstalk, counts for less. Both depend on the data alone, never on the chips. The paper sums
+/// its patches alike (eq. 10): its method keeps the coverage alone.
+std::vector<double> patchWeights(const std::vector<double>& coverage,
+  const std::vector<std::vector<double>>& energy, const WatermarkLayout& layout)
+{
+  const Index terms = (layout.method == Method::Ohbuchi2002 ? 1 : 3) * layout.bandLength();
+  std::vector<double> weight(coverage.size(), 0.0);
+  for (size_t p = 0; p < coverage.size(); ++p)
+  {
+    double total = 0.0;
+    for (const double e : energy[p])
+    {
+      total += e;
+    }
+    const double meanSquare = total / static_cast<double>(terms);
+    const double explained = meanSquare > 0.0 && layout.method != Method::Ohbuchi2002
+      ? std::min(1.0, layout.alpha * layout.alpha / meanSquare)
+      : 1.0;
+    weight[p] = coverage[p] * explained;
+  }
+  return weight;
+}
+
+} // namespace
+
 ExtractionResult correlateWatermark(const SpectralResidual& residual, const ChipSequence& chips,
   const WatermarkLayout& layout, double falseAlarmThreshold)
 {
-  if (!(layout.alpha > 0.0) || layout.messageLength <= 0)
+  if (!(layout.alpha > 0.0) || layout.messageLength <= 0 ||
+    (layout.checksumBits != 0 && layout.checksumBits != ChecksumBits))
   {
     throw Error("the watermark layout is invalid");
   }
-  const Index m = layout.messageLength;
+  const Index m = layout.payloadLength();
   const Index length = layout.bandLength();
   const Index patchCount = static_cast<Index>(residual.coverage.size());
   const std::vector<double>& coverage = residual.coverage;
@@ -185,11 +216,12 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
   result.zScore.assign(m, 0.0);
   result.patchCoverage = coverage;
   result.patchCorrelation.assign(patchCount, 0.0);
+  const std::vector<double> weight = patchWeights(coverage, energy, layout);
   double weightSum = 0.0;
   Index contributing = 0;
   for (Index p = 0; p < patchCount; ++p)
   {
-    weightSum += coverage[p];
+    weightSum += weight[p];
     contributing += coverage[p] > 0.0 ? 1 : 0;
   }
   // Every bit has chipRate chips on each of 3 axes in each contributing patch (one term for the
@@ -203,8 +235,8 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
     double variance = 0.0;
     for (Index p = 0; p < patchCount; ++p)
     {
-      sum += coverage[p] * q[p][b];
-      variance += coverage[p] * coverage[p] * energy[p][b];
+      sum += weight[p] * q[p][b];
+      variance += weight[p] * weight[p] * energy[p][b];
     }
     result.bits[b] = sum > 0.0;
     result.correlation[b] = intact > 0.0 ? sum / intact : 0.0;
@@ -229,6 +261,8 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
   result.log10FalseAlarmProbability = log10ChiSquareTailBound(result.statistic, m);
   result.falseAlarmProbability = std::pow(10.0, result.log10FalseAlarmProbability);
   result.detected = result.log10FalseAlarmProbability <= std::log10(falseAlarmThreshold);
+  result.message.assign(result.bits.begin(), result.bits.begin() + layout.messageLength);
+  result.verified = result.detected && layout.checksumBits > 0 && checksumMatches(result.bits);
   return result;
 }
 

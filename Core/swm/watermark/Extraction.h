@@ -18,8 +18,11 @@ namespace swm
 /// What extraction found.
 struct ExtractionResult
 {
-  /// The decoded message: bit b is the sign of its summed correlation.
+  /// The decoded payload, the message and its checksum (WatermarkLayout::payloadLength() bits):
+  /// bit b is the sign of its summed correlation. The per-bit vectors below follow it.
   Bits bits;
+  /// The message: the payload's first WatermarkLayout::messageLength bits.
+  Bits message;
   /// Per bit: the summed correlation over the value an intact watermark gives (about +-0.9
   /// for an untouched mesh, the rest lost to the synthesis window; it shrinks under attack).
   std::vector<double> correlation;
@@ -40,6 +43,10 @@ struct ExtractionResult
   ///@}
   /// Whether the false-alarm bound is at most the threshold asked for.
   bool detected = false;
+  /// Whether the watermark is detected and the decoded checksum matches the decoded message, so
+  /// the message can be trusted bit for bit. Always false without a checksum. A detection that
+  /// is not verified is still evidence of the key's watermark; its message may hold errors.
+  bool verified = false;
   ///@{
   /// Per patch: its agreement with the decoded message (about 0.9 intact, 0 for noise), and
   /// the share of its vertices that were sampled.
@@ -107,19 +114,23 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
  * For patch p, axis a and chip k, r = e_(bandStart+k) . (suspect - reference) is the change
  * of the spectral coefficient (e from the reference's spectrum, the same as at embedding). Each
  * bit b sums q_pb = sum over its chips and the three axes of r p_k (the paper's eq. 10), and the
- * patches add up as Q_b = sum_p w_p q_pb, where w_p is the patch's coverage: the mean of
- * `sampled` over its vertices (1 for all when `sampled` is empty). A patch with no sampled
- * vertex counts for nothing. Bit b is 1 when Q_b > 0.
+ * patches add up as Q_b = sum_p w_p q_pb. The weight w_p is the patch's coverage (the mean of
+ * `sampled` over its vertices, 1 for all when `sampled` is empty) times min(1, alpha^2 / the
+ * mean square of the patch's r): the share of its band's energy an intact watermark would
+ * explain, so that a patch drowned by its attack, or by the crosstalk of a crop through it,
+ * counts for less (under Method::Ohbuchi2002 the coverage alone, the paper summing its patches
+ * alike). A patch with no sampled vertex counts for nothing. Bit b is 1 when Q_b > 0.
  *
  * Detection. Without this key's watermark (no watermark, or another key's), the chips are
- * independent fair +-1 signs given the data, so Q_b has mean 0 and variance exactly
- * V_b = sum_p w_p^2 sum s^2 over its chips, where s is the chip's term: r for a chip of one axis,
- * and the sum of the three axes' r under Method::Ohbuchi2002, whose axes share each chip, and z_b =
- * Q_b / sqrt(V_b) is sub-Gaussian with variance proxy 1 (Hoeffding). The bits use disjoint chips,
- * so T = sum_b z_b^2 is dominated by a chi-square variable with m = messageLength degrees of
- * freedom, and the Chernoff bound P(T >= t) <= (t/m)^(m/2) exp(-(t - m)/2) for t > m is an honest
- * false-alarm probability: it needs no model of the attack, since the noise level is measured from
- * the data. The watermark is detected when that bound is at most `falseAlarmThreshold`.
+ * independent fair +-1 signs given the data (the weights depend on the data alone), so Q_b has mean
+ * 0 and variance exactly V_b = sum_p w_p^2 sum s^2 over its chips, where s is the chip's term: r
+ * for a chip of one axis, and the sum of the three axes' r under Method::Ohbuchi2002, whose axes
+ * share each chip, and z_b = Q_b / sqrt(V_b) is sub-Gaussian with variance proxy 1 (Hoeffding). The
+ * bits use disjoint chips, so T = sum_b z_b^2 is dominated by a chi-square variable with m =
+ * payloadLength() degrees of freedom, and the Chernoff bound P(T >= t) <= (t/m)^(m/2) exp(-(t -
+ * m)/2) for t > m is an honest false-alarm probability: it needs no model of the attack, since the
+ * noise level is measured from the data. The watermark is detected when that bound is at most
+ * `falseAlarmThreshold`.
  */
 ExtractionResult extractWatermark(const std::vector<Point3>& reference,
   const std::vector<Point3>& suspect, const MeshGraph& graph,

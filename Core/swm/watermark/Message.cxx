@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "swm/watermark/Message.h"
 
+#include <boost/crc.hpp>
+
 #include <cctype>
 
 namespace swm
@@ -73,6 +75,40 @@ std::string formatBits(const Bits& bits)
     text += b ? '1' : '0';
   }
   return text;
+}
+
+Bits checksum(const Bits& bits)
+{
+  boost::crc_basic<ChecksumBits> crc(0x1021, 0xFFFF, 0, false, false);
+  for (const bool bit : bits)
+  {
+    crc.process_bit(bit);
+  }
+  const unsigned value = crc.checksum();
+  Bits result(ChecksumBits);
+  for (int i = 0; i < ChecksumBits; ++i)
+  {
+    result[i] = (value >> (ChecksumBits - 1 - i)) & 1u;
+  }
+  return result;
+}
+
+Bits withChecksum(const Bits& message)
+{
+  Bits payload = message;
+  const Bits crc = checksum(message);
+  payload.insert(payload.end(), crc.begin(), crc.end());
+  return payload;
+}
+
+bool checksumMatches(const Bits& payload)
+{
+  if (payload.size() <= static_cast<size_t>(ChecksumBits))
+  {
+    return false;
+  }
+  const Bits message(payload.begin(), payload.end() - ChecksumBits);
+  return checksum(message) == Bits(payload.end() - ChecksumBits, payload.end());
 }
 
 } // namespace swm

@@ -28,6 +28,24 @@ std::string formatHex(const Bits& bits);
 /// The bits as a string of 0 and 1.
 std::string formatBits(const Bits& bits);
 
+/// Bits of the checksum that Method::SpectralWatermark embeds after every message.
+constexpr int ChecksumBits = 16;
+
+/// The CRC-16/CCITT (polynomial 0x1021, initial value 0xFFFF) of the bits, processed one bit at
+/// a time, so messages of any length are covered; as ChecksumBits bits, most significant first.
+Bits checksum(const Bits& bits);
+
+/// The message followed by its checksum(): the payload Method::SpectralWatermark embeds.
+Bits withChecksum(const Bits& message);
+
+/**
+ * Whether the last ChecksumBits bits of `payload` are the checksum() of the bits before them.
+ * A CRC-16 catches every error of up to three bits and every burst of up to 16, and lets a
+ * random payload through with probability 2^-16; it guards against decoding errors, not against
+ * forgery, which the key does.
+ */
+bool checksumMatches(const Bits& payload);
+
 } // namespace swm
 
 #endif

@@ -112,13 +112,17 @@ void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<
   {
     return;
   }
-  std::string message = "a message of " + std::to_string(layout.messageLength) +
-    " bits at chip rate " + std::to_string(layout.chipRate) + " needs " +
+  const std::string checksum = layout.checksumBits > 0
+    ? " (and " + std::to_string(layout.checksumBits) + " of its checksum)"
+    : std::string();
+  std::string message = "a message of " + std::to_string(layout.messageLength) + " bits" +
+    checksum + " at chip rate " + std::to_string(layout.chipRate) + " needs " +
     std::to_string(layout.bandLength()) + " spectral coefficients in every patch, but patch " +
     std::to_string(smallest) + " has " + std::to_string(n) + " vertices and offers " +
     std::to_string(std::max<Index>(usable, 0)) + "; ";
-  const Index bits = std::max<Index>(usable, 0) / layout.chipRate;
-  const Index rate = std::max<Index>(usable, 0) / layout.messageLength;
+  const Index bits =
+    std::max<Index>(std::max<Index>(usable, 0) / layout.chipRate - layout.checksumBits, 0);
+  const Index rate = std::max<Index>(usable, 0) / layout.payloadLength();
   message += "at most " + std::to_string(bits) + " bits fit at this chip rate";
   if (rate >= 1)
   {
@@ -126,6 +130,17 @@ void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<
       std::to_string(rate) + " or less";
   }
   throw Error(message + " (larger patches carry more)");
+}
+
+Index automaticChipRate(Index smallestPatch, Index payloadBits, Index bandStart)
+{
+  if (payloadBits <= 0)
+  {
+    throw Error("the message is empty");
+  }
+  const Index share = static_cast<Index>(0.05 * static_cast<double>(smallestPatch)) / payloadBits;
+  const Index fits = std::max<Index>(smallestPatch - 1 - bandStart, 0) / payloadBits;
+  return std::max<Index>(1, std::min({ std::clamp<Index>(share, 3, 10), fits }));
 }
 
 double longestBoundingBoxEdge(const std::vector<Point3>& points)

@@ -16,17 +16,21 @@ namespace swm
  * Where the message sits in each patch's spectrum: everything extraction needs to know, and
  * the reference keeps, besides the key.
  *
- * Chip k (0 <= k < messageLength * chipRate) of every patch and axis modulates spectral
- * coefficient bandStart + k. Under Method::SpectralWatermark it carries bit k mod
- * messageLength: the chips of a bit are interleaved across the band, so every bit gets low and
+ * The payload is the message followed by checksumBits bits of its checksum (see withChecksum()).
+ * Chip k (0 <= k < payloadLength() * chipRate) of every patch and axis modulates spectral
+ * coefficient bandStart + k. Under Method::SpectralWatermark it carries payload bit k mod
+ * payloadLength(): the chips of a bit are interleaved across the band, so every bit gets low and
  * high frequencies alike, and coefficient 0, the constant eigenvector, which only translates a
  * patch, is never used. Under Method::Ohbuchi2002 it carries bit k div chipRate, as the paper's
  * eq. 4 has it, and the band may start at coefficient 0.
  */
 struct WatermarkLayout
 {
-  /// The number of message bits, m.
+  /// The number of message bits.
   Index messageLength = 0;
+  /// Bits of the message's checksum after it: ChecksumBits under Method::SpectralWatermark, 0
+  /// for the paper, whose payload is the message alone, and for references made before checksums.
+  Index checksumBits = 0;
   /// Chips per bit, in every patch and along every axis.
   Index chipRate = 1;
   /// The band's first spectral coefficient, counting the constant one as 0.
@@ -36,14 +40,17 @@ struct WatermarkLayout
   /// Whose choices: chip order, chips per axis, synthesis window, shape-response removal.
   Method method = Method::SpectralWatermark;
 
-  /// Chips per patch and axis: messageLength * chipRate.
-  Index bandLength() const { return this->messageLength * this->chipRate; }
+  /// The bits embedded, m: the message and its checksum.
+  Index payloadLength() const { return this->messageLength + this->checksumBits; }
+  /// Chips per patch and axis: payloadLength() * chipRate.
+  Index bandLength() const { return this->payloadLength() * this->chipRate; }
   /// Eigenpairs each patch must provide: the constant one, any skipped, and the band.
   Index coefficientCount() const { return this->bandStart + this->bandLength(); }
   /// The bit that chip `chip` carries: interleaved, or contiguous for the paper (eq. 4).
   Index bitOfChip(Index chip) const
   {
-    return this->method == Method::Ohbuchi2002 ? chip / this->chipRate : chip % this->messageLength;
+    return this->method == Method::Ohbuchi2002 ? chip / this->chipRate
+                                               : chip % this->payloadLength();
   }
   /// The chip sequence that axis `axis` uses: its own, or the x one for all three (eq. 5).
   int chipAxis(int axis) const { return this->method == Method::Ohbuchi2002 ? 0 : axis; }
@@ -66,6 +73,16 @@ void checkPatchesConnected(const MeshGraph& graph, const std::vector<std::vector
  * coefficientCount() are needed and one more is kept in reserve.
  */
 void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<Index>>& patches);
+
+/**
+ * The chip rate a layout gets when the user gives none: the payload's chips fill about the
+ * lowest 5% of the smallest patch's spectrum, with 3 to 10 chips a bit, and never more than fit
+ * (checkCapacity()). The lowest frequencies survive smoothing, simplification and remeshing
+ * best, and at a fixed visibility more chips only spread the same energy over higher
+ * frequencies; but at a fixed strength fewer chips carry less energy, and 3 is what a patch of
+ * any size gets at least (the chip rate's default before it was chosen from the mesh).
+ */
+Index automaticChipRate(Index smallestPatch, Index payloadBits, Index bandStart = 1);
 
 /// The longest edge of the axis-aligned bounding box of the points.
 double longestBoundingBoxEdge(const std::vector<Point3>& points);

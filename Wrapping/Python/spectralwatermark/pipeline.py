@@ -98,9 +98,14 @@ def _method(name, from_reference=False):
     return _METHODS[str(name).lower()]
 
 
-def embed(mesh, key, message, patch_size=1000, max_patches=0, chip_rate=3, strength=0.001,
-          band_start=1, threads=0, method="spectralwatermark", seeds=None):
+def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength=0.001,
+          band_start=1, threads=0, method="spectralwatermark", seeds=None, target_mrms=None):
     """Watermark `mesh`; returns (watermarked, reference). Keep the reference and the key.
+
+    target_mrms, a fraction of the bounding-box diagonal (0.00019 is the benchmark's geometric
+    protocol), embeds at that visibility instead of at `strength`; the reference records the
+    strength it took. patch_size=0 and chip_rate=0 choose the patches and the chip rate from the
+    mesh.
 
     method="ohbuchi2002" follows the paper as written (see the README's "The paper's method");
     with `seeds`, two vertex ids, both are then the first two patch centres.
@@ -118,6 +123,8 @@ def embed(mesh, key, message, patch_size=1000, max_patches=0, chip_rate=3, stren
     filt.SetMessage(message)
     filt.SetChipRate(chip_rate)
     filt.SetStrength(strength)
+    if target_mrms is not None:
+        filt.SetTargetMRMS(target_mrms)
     filt.SetBandStart(band_start)
     filt.SetMethod(_method(method))
     filt.SetNumberOfThreads(threads)
@@ -132,7 +139,8 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     The suspect is first aligned to the reference and resampled onto its connectivity, as
     `spectral-watermark extract` does; pass align=False or resample=False when it is known to be
     in place or to share the reference's cells. Returns a dictionary with message, detected,
-    score, false_alarm_probability and, when `expected` is given, bit_errors. The method is the
+    verified (detected, and the message's checksum matches), score, false_alarm_probability and,
+    when `expected` is given, bit_errors. The method is the
     one the reference records; naming the other one ("spectralwatermark" or "ohbuchi2002") is an
     error.
     """
@@ -169,6 +177,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     result = {
         "message": _field(out, "Message"),
         "detected": bool(_field(out, "Detected")),
+        "verified": bool(_field(out, "Verified")),
         "score": _field(out, "DetectionScore"),
         "false_alarm_probability": _field(out, "FalseAlarmProbability"),
     }
