@@ -121,15 +121,16 @@ Distortion measure(vtkPolyData* reference, vtkPolyData* distorted, bool perceptu
   return d;
 }
 
-/// A bundled closed mesh and the watermark layout the grid gives it.
+/// A bundled mesh of the grid.
 struct Model
 {
   std::string name;
   std::string file;
   vtkSmartPointer<vtkPolyData> mesh;
-  long long patchSize = 0; ///< 0: chosen from the mesh
-  int chipRate = 0;        ///< 0: chosen from the smallest patch
 };
+
+/// PatchSize and ChipRate 0: the filters choose them from the mesh, as `embed` does by default.
+constexpr int FromTheMesh = 0;
 
 /// A bundled mesh, watermarked with the library's defaults: the patches and the chip rate
 /// that vtkWatermarkPatchFilter and vtkSpectralWatermarkEmbed choose from the mesh.
@@ -155,7 +156,7 @@ double calibrate(const Model& m, const std::string& protocol, int threads)
 {
   const double probe = 0.001;
   const Watermarked w =
-    embed(m.mesh, m.patchSize, 0, "bench key 1", randomMessage(1), m.chipRate, probe, threads);
+    embed(m.mesh, FromTheMesh, 0, "bench key 1", randomMessage(1), FromTheMesh, probe, threads);
   const auto distortionAt = [&](double scale, bool perceptual)
   {
     vtkSmartPointer<vtkPolyData> scaled = scaledDisplacement(m.mesh, w.mesh, scale);
@@ -385,7 +386,7 @@ GridResults runGrid(const Settings& settings)
         const std::string key = "bench key " + std::to_string(seed);
         const std::string message = randomMessage(seed);
         const Watermarked w =
-          embed(m.mesh, m.patchSize, 0, key, message, m.chipRate, strength, settings.threads);
+          embed(m.mesh, FromTheMesh, 0, key, message, FromTheMesh, strength, settings.threads);
         auto* sizes =
           vtkIdTypeArray::SafeDownCast(w.reference->GetFieldData()->GetArray("PatchSizes"));
         e.patches = sizes ? sizes->GetNumberOfValues() : 0;
