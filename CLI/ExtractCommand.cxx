@@ -16,6 +16,7 @@
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
+#include "swm/alignment/Alignment.h"
 #include "swm/watermark/KeyFile.h"
 
 #include "swmJson.h"
@@ -73,6 +74,9 @@ struct Steps
 {
   std::vector<double> matrix = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
   double alignmentError = 0.0;
+  double inlierFraction = 1.0;
+  double overlap = 1.0;
+  bool alignmentTrusted = true;
   double alignSeconds = 0.0;
   bool sameConnectivity = false;
   bool resampled = false;
@@ -109,7 +113,11 @@ vtkSmartPointer<vtkPolyData> aligned(
     steps.matrix[k] =
       m->GetComponent(k / m->GetNumberOfComponents(), k % m->GetNumberOfComponents());
   }
-  steps.alignmentError = result->GetFieldData()->GetArray("AlignmentError")->GetTuple1(0);
+  vtkFieldData* fields = result->GetFieldData();
+  steps.alignmentError = fields->GetArray("AlignmentError")->GetTuple1(0);
+  steps.inlierFraction = fields->GetArray("AlignmentInlierFraction")->GetTuple1(0);
+  steps.overlap = fields->GetArray("AlignmentOverlap")->GetTuple1(0);
+  steps.alignmentTrusted = fields->GetArray("AlignmentTrusted")->GetTuple1(0) != 0.0;
   steps.alignSeconds = secondsSince(start);
   return result;
 }
@@ -172,6 +180,9 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   report["aligned"] = !options.noAlign;
   report["resampled"] = steps.resampled;
   report["alignment_error"] = steps.alignmentError;
+  report["alignment_ok"] = options.noAlign || steps.alignmentTrusted;
+  report["alignment_inliers"] = steps.inlierFraction;
+  report["alignment_overlap"] = steps.overlap;
   report["alignment_matrix"] = steps.matrix;
   report["coverage"] = steps.vertexCoverage;
   report["seconds"] = { { "align", steps.alignSeconds }, { "resample", steps.resampleSeconds },
@@ -189,6 +200,14 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
       std::cbrt(m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
         m[2] * (m[4] * m[9] - m[5] * m[8])),
       steps.alignSeconds);
+    if (!steps.alignmentTrusted)
+    {
+      std::printf("alignment failed: error %.3g of the diagonal, and only %.0f%% of the suspect "
+                  "lies within %g diagonals of the reference (a right fit puts at least %.0f%% "
+                  "there); the bits below are read from a misplaced suspect\n",
+        steps.alignmentError, 100.0 * steps.inlierFraction, swm::AlignmentTrustRadius,
+        100.0 * swm::TrustedInlierFraction);
+    }
   }
   if (steps.sameConnectivity && !options.noResample)
   {

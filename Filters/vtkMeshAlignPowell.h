@@ -8,8 +8,11 @@
  * section 2.3. Input port 0 is the suspect (moving), input port 1 the reference (fixed). The
  * output is the suspect transformed into the reference's frame, with field data
  * `AlignmentMatrix` (16 doubles, row-major, suspect to reference), `AlignmentError` (the RMS
- * of the kept eq. 9 distances over the reference's bounding-box diagonal) and
- * `AlignmentHitFraction` (the share of sample rays that hit the suspect).
+ * of the kept distances, both sides, over the reference's bounding-box diagonal),
+ * `AlignmentHitFraction` (the share of sample rays that hit the suspect),
+ * `AlignmentInlierFraction` (the share of the suspect within swm::AlignmentTrustRadius of the
+ * reference), `AlignmentOverlap` (the suspect's area over the reference's, at the fitted scale)
+ * and `AlignmentTrusted` (1 when the fit can be trusted, see swm::alignmentTrusted(); else 0).
  *
  * Coarse step (CoarseMode): MOMENTS matches the principal axes, scale and centre of mass of the
  * surfaces' moments of inertia, computed from Sobol points spread over the triangles by area
@@ -23,7 +26,9 @@
  * the suspect surface, cast through a bounding-volume hierarchy (swm::TriangleBVH), is minimised
  * over rotation, translation and (AllowScaling) uniform scale by NLopt's BOBYQA, a Powell-type
  * derivative-free method. The largest TrimFraction of the distances are left out, so that
- * cropped-away parts and outliers do not pull the fit. With Method METHOD_OHBUCHI2002 (or a
+ * cropped-away parts and outliers do not pull the fit, and the distances from Sobol points of
+ * the suspect to the reference are added, so that a cropped suspect cannot slide or grow over
+ * what the crop removed. With Method METHOD_OHBUCHI2002 (or a
  * reference made with it) the fine step is the paper's eq. 9 as written, per patch, by PRAXIS
  * (see swm::alignSurfaces()); `AlignmentError` is then the eq. 9 sum over the rays and the
  * diagonal.

@@ -15,12 +15,17 @@
         The fine step minimises the squared distance from points spread over the reference by
         area (Sobol points), along their triangles' normals, to the suspect surface, over rotation, translation and (Allow Scaling)
         uniform scale, with NLopt's BOBYQA (a method of Powell's). The largest Trim Fraction of
-        the distances are left out. With Align Per Patch, each reference patch is then fitted on
+        the distances are left out, and the distances from points of the suspect to the
+        reference are added, so that a cropped suspect cannot slide over what the crop removed.
+        With Align Per Patch, each reference patch is then fitted on
         its own, and Connectivity Resample uses each patch's matrix.
 
         The output is the suspect in the reference's frame, with AlignmentMatrix (16 values,
         row-major, suspect to reference), AlignmentError (RMS distance over the bounding-box
-        diagonal) and AlignmentHitFraction as field data.
+        diagonal), AlignmentHitFraction, AlignmentInlierFraction (the share of the suspect within
+        0.01 of the diagonal of the reference), AlignmentOverlap and AlignmentTrusted (1 when at
+        least 90% of the suspect lies on the reference, else 0: the alignment failed) as field
+        data.
       </Documentation>
       <InputProperty name="Suspect" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

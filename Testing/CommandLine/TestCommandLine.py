@@ -371,11 +371,33 @@ class CommandLine(unittest.TestCase):
         self.assertTrue(report["aligned"])
         self.assertTrue(report["resampled"])
         self.assertLess(report["alignment_error"], 1e-3)
+        self.assertTrue(report["alignment_ok"])
+        self.assertGreater(report["alignment_inliers"], 0.99)
+        self.assertAlmostEqual(report["alignment_overlap"], 1.0, delta=0.05)
         self.assertGreater(report["coverage"], 0.95)
         self.assertEqual(len(report["alignment_matrix"]), 16)
         text = run("extract", attacked, "--reference", ref, "--key", "cli key").stdout
         self.assertIn("aligned: error", text)
+        self.assertNotIn("alignment failed", text)
         self.assertIn("resampled:", text)
+        # Half of it cut away: found, and read.
+        half = self.path("half.ply")
+        self.assertEqual(run("attack", out, half, "--type", "crop", "--fraction", "0.5",
+                             "--seed", "2", "--type", "similarity", "--seed", "3").returncode, 0)
+        report = json.loads(run("extract", half, "--reference", ref, "--key", "cli key",
+                                "--expect", "0xdeadbeefcafe", "--json").stdout)
+        self.assertTrue(report["alignment_ok"])
+        self.assertLess(report["alignment_error"], 1e-3)
+        self.assertAlmostEqual(report["alignment_overlap"], 0.5, delta=0.1)
+        # Started from the identity, far from the similarity, instead of searching: the fit fails,
+        # and says so.
+        turned = run("extract", half, "--reference", ref, "--key", "cli key", "--json",
+                     "--initial-transform", "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1")
+        self.assertEqual(turned.returncode, 0, turned.stderr)
+        self.assertFalse(json.loads(turned.stdout)["alignment_ok"])
+        text = run("extract", half, "--reference", ref, "--key", "cli key",
+                   "--initial-transform", "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1").stdout
+        self.assertIn("alignment failed: error", text)
         bad = run("extract", attacked, "--reference", ref, "--key", "k", "--initial-transform", "1,2,3")
         self.assertNotEqual(bad.returncode, 0)
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using swm::Index;
@@ -18,7 +19,8 @@ using swm::Point3;
 namespace
 {
 
-/// A lumpy, asymmetric closed surface: a torus with bumps, so that moments have distinct axes.
+/// A lumpy, asymmetric closed surface: a torus with bumps, so that moments have distinct axes
+/// and no rotation maps it, or half of it, onto itself.
 swm::SurfaceMesh lumpyTorus()
 {
   swm::SurfaceMesh mesh = swm::testing::torus(90, 36, 3.0, 1.0);
@@ -26,7 +28,8 @@ swm::SurfaceMesh lumpyTorus()
   {
     p[0] *= 1.4;
     p[2] *= 0.8;
-    p[2] += 0.3 * std::sin(1.3 * p[0]) * std::cos(0.7 * p[1]);
+    p[2] += 0.3 * std::sin(1.3 * p[0]) * std::cos(0.7 * p[1]) +
+      0.25 * std::cos(0.9 * p[0] + 0.5 * p[1] + 0.3);
   }
   return mesh;
 }
@@ -41,6 +44,45 @@ double maximumPointError(const std::vector<Point3>& a, const std::vector<Point3>
         std::pow(a[i][2] - b[i][2], 2)));
   }
   return worst;
+}
+
+/// The polygons of `mesh` wholly on the low side of a plane with `normal` that leaves half of
+/// the vertices on each side, with their vertices; `original` gets each kept vertex's old id.
+swm::SurfaceMesh halfByPlane(
+  const swm::SurfaceMesh& mesh, const Point3& normal, std::vector<Index>& original)
+{
+  std::vector<double> height(mesh.points.size());
+  for (size_t v = 0; v < height.size(); ++v)
+  {
+    height[v] =
+      normal[0] * mesh.points[v][0] + normal[1] * mesh.points[v][1] + normal[2] * mesh.points[v][2];
+  }
+  std::vector<double> sorted = height;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double cut = sorted[sorted.size() / 2];
+  swm::SurfaceMesh half;
+  std::vector<Index> newId(mesh.points.size(), -1);
+  original.clear();
+  for (Index c = 0; c < mesh.polygons.size(); ++c)
+  {
+    const Index* begin = mesh.polygons.connectivity.data() + mesh.polygons.offsets[c];
+    const Index* end = mesh.polygons.connectivity.data() + mesh.polygons.offsets[c + 1];
+    if (std::all_of(begin, end, [&](Index v) { return height[v] <= cut; }))
+    {
+      for (const Index* v = begin; v != end; ++v)
+      {
+        if (newId[*v] < 0)
+        {
+          newId[*v] = static_cast<Index>(half.points.size());
+          half.points.push_back(mesh.points[*v]);
+          original.push_back(*v);
+        }
+        half.polygons.connectivity.push_back(newId[*v]);
+      }
+      half.polygons.offsets.push_back(static_cast<Index>(half.polygons.connectivity.size()));
+    }
+  }
+  return half;
 }
 
 } // namespace
@@ -88,6 +130,65 @@ TEST(Alignment, RecoversARandomSimilarityWithoutHelp)
     EXPECT_GT(result.hitFraction, 0.99);
     EXPECT_GT(result.candidates, 24);
   }
+}
+
+TEST(Alignment, RecoversHalfTheSurfaceMovedByASimilarityAndTrustsIt)
+{
+  // A plane cut keeps half of the surface, and a similarity moves it; the fit must not slide
+  // or grow the half over the missing part.
+  const swm::SurfaceMesh reference = lumpyTorus();
+  const swm::TriangleBVH referenceSurface(reference.points, reference.polygons);
+  const double size = swm::boundingBoxDiagonal(reference.points);
+  const std::vector<Point3> normals = { { 0.9, 0.3, 0.3 }, { 0.2, 0.95, 0.24 },
+    { -0.4, 0.3, 0.87 } };
+  for (size_t k = 0; k < normals.size(); ++k)
+  {
+    std::vector<Index> original;
+    swm::SurfaceMesh suspect = halfByPlane(reference, normals[k], original);
+    const swm::Matrix4 attack = swm::randomSimilarity(20 + k, 0.5, 2.0, 5.0);
+    suspect.points = swm::transformPoints(suspect.points, attack);
+    const swm::TriangleBVH suspectSurface(suspect.points, suspect.polygons);
+    const swm::AlignmentResult result = swm::alignSurfaces(
+      suspect, suspectSurface, reference, referenceSurface, {}, 0, swm::AlignmentOptions());
+    const std::vector<Point3> back = swm::transformPoints(suspect.points, result.matrix);
+    std::vector<Point3> truth;
+    for (const Index v : original)
+    {
+      truth.push_back(reference.points[v]);
+    }
+    EXPECT_LT(maximumPointError(back, truth), 1e-3 * size) << "cut " << k;
+    EXPECT_LT(result.error, 1e-4) << "cut " << k;
+    EXPECT_GT(result.suspectInlierFraction, 0.99) << "cut " << k;
+    EXPECT_NEAR(result.overlap, 0.5, 0.1) << "cut " << k;
+    EXPECT_TRUE(result.trusted) << "cut " << k;
+  }
+}
+
+TEST(Alignment, AFitThatPutsTheSuspectOffTheReferenceIsNotTrusted)
+{
+  // Turned half a turn and started from the identity, the fit cannot reach the right pose
+  // within its bounds; it must say so.
+  const swm::SurfaceMesh reference = lumpyTorus();
+  const swm::TriangleBVH referenceSurface(reference.points, reference.polygons);
+  std::vector<Index> original;
+  swm::SurfaceMesh suspect = halfByPlane(reference, { 0.9, 0.3, 0.3 }, original);
+  swm::Matrix4 turn = swm::identityMatrix();
+  turn[0] = -1.0;
+  turn[5] = -1.0;
+  suspect.points = swm::transformPoints(suspect.points, turn);
+  const swm::TriangleBVH suspectSurface(suspect.points, suspect.polygons);
+  swm::AlignmentOptions options;
+  options.coarse = swm::AlignmentOptions::Coarse::None;
+  const swm::AlignmentResult result =
+    swm::alignSurfaces(suspect, suspectSurface, reference, referenceSurface, {}, 0, options);
+  EXPECT_LT(result.suspectInlierFraction, swm::TrustedInlierFraction);
+  EXPECT_FALSE(result.trusted);
+  EXPECT_FALSE(swm::alignmentTrusted(result));
+  // The same half with the moment search is found, and trusted.
+  options.coarse = swm::AlignmentOptions::Coarse::Moments;
+  EXPECT_TRUE(
+    swm::alignSurfaces(suspect, suspectSurface, reference, referenceSurface, {}, 0, options)
+      .trusted);
 }
 
 TEST(Alignment, InitialAndNoneStartWhereTheyAreTold)

@@ -87,6 +87,7 @@ public:
     bool detected = false;
     swmtest::Extracted withWrongKey;
     double alignmentError = 0.0;
+    bool alignmentTrusted = false;
     double seconds[3] = { 0, 0, 0 };
   };
 
@@ -108,8 +109,9 @@ public:
     outcome.seconds[0] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(alignMessages.errors(), "");
-    outcome.alignmentError =
-      align->GetOutput()->GetFieldData()->GetArray("AlignmentError")->GetTuple1(0);
+    vtkFieldData* fields = align->GetOutput()->GetFieldData();
+    outcome.alignmentError = fields->GetArray("AlignmentError")->GetTuple1(0);
+    outcome.alignmentTrusted = fields->GetArray("AlignmentTrusted")->GetTuple1(0) == 1.0;
 
     auto resample = vtkSmartPointer<vtkConnectivityResample>::New();
     resample->SetReferenceData(this->Reference);
@@ -152,6 +154,7 @@ void expectRecovered(
             << " s, resample " << o.seconds[1] << " s, extract " << o.seconds[2] << " s\n";
   EXPECT_EQ(o.bitErrors, 0) << name;
   EXPECT_TRUE(o.detected) << name;
+  EXPECT_TRUE(o.alignmentTrusted) << name;
   swmtest::expectNoDetection(o.withWrongKey, name + ", with a wrong key");
   if (!figure.empty())
   {
@@ -273,6 +276,27 @@ TEST(AlignmentPipeline, BunnyAsInThePaper)
   expectRecovered(pipeline.run(cropped), "bunny simplified to 5990, similarity, cropped",
     "bunny_5990_similarity_crop");
   expectRecovered(pipeline.run(cropped, true), "the same, aligned per patch");
+}
+
+TEST(AlignmentPipeline, HalfOfTheLargeBunnyCutAwayThenAnySimilarity)
+{
+  // With the library's defaults (two cells, 64 bits and the CRC). Before the alignment scored
+  // the suspect's side too, these seeds' crops slid over the missing half (at another key and
+  // strength: Documentation/history/crop-alignment-732a00b.txt).
+  vtkSmartPointer<vtkPolyData> large =
+    swmtest::readMesh(swmtest::dataFile("bunny_closed_34835v.off"));
+  const swmtest::Embedded embedded =
+    swmtest::embed(large, 0, "half key", "0x5357a7e3c0ffee42", 0, 0.001);
+  ASSERT_EQ(embedded.errors, "");
+  Pipeline pipeline(embedded.reference, "half key", "0x5357a7e3c0ffee42");
+  for (const int seed : { 2, 5 })
+  {
+    vtkSmartPointer<vtkPolyData> suspect = attack(embedded.watermarked,
+      { { vtkMeshAttack::CROP, 0.5, seed }, { vtkMeshAttack::SIMILARITY, 0, seed + 100 } });
+    const Pipeline::Outcome outcome = pipeline.run(suspect);
+    expectRecovered(outcome, "bunny cropped by half, similarity " + std::to_string(seed));
+    EXPECT_LT(outcome.alignmentError, 1e-3);
+  }
 }
 
 TEST(AlignmentPipeline, BeyondThePaperCropTo60PercentThenAnySimilarity)

@@ -52,12 +52,40 @@ public:
   }
 
   /**
+   * Adds the other direction: the squared distance from each of `points` (the suspect's, moved
+   * by the transform) to the nearest point of the reference, the largest `trimFraction` left out
+   * and none counted beyond the radius. A cropped suspect lies wholly on the reference, so this
+   * side sees no gap: a transform that slides or grows the suspect over the missing part, to
+   * catch more reference rays, moves its points off the reference and pays for it. The rays keep
+   * the fit from shrinking the suspect onto a small part of the reference.
+   */
+  void addSuspectSide(
+    const std::vector<SurfaceSample>& points, Index count, const SurfaceQuery& reference)
+  {
+    this->SuspectPoints.clear();
+    for (Index i = 0; i < std::min<Index>(count, static_cast<Index>(points.size())); ++i)
+    {
+      this->SuspectPoints.push_back(points[i].position);
+    }
+    this->Reference = &reference;
+    this->SuspectKept = std::max<size_t>(1,
+      static_cast<size_t>(
+        (1.0 - this->TrimFraction) * static_cast<double>(this->SuspectPoints.size())));
+    this->SuspectCosts.resize(this->SuspectPoints.size());
+  }
+
+  /**
    * Keeps the smallest (1 - trim) of the rays that hit at `start`, rather than of all rays:
    * the overlap of a cropped suspect is estimated once, as in trimmed ICP. Misses then only
    * count when a transform loses hits, and a transform gains nothing by catching rays of parts
    * the suspect lacks (a fit that counts every miss grows the suspect to catch more).
+   *
+   * With `areaRatio` (the suspect's area over the reference's, both unscaled), the overlap is
+   * also at most that ratio times the start's squared scale: where a crop removed a part that
+   * faces another (an arm beside a body), rays from the removed part hit the other, and only
+   * the area says that they should not count.
    */
-  void keepHitsOf(const Matrix4& start)
+  void keepHitsOf(const Matrix4& start, double areaRatio = 1.0)
   {
     if (this->Equation9)
     {
@@ -65,13 +93,55 @@ public:
     }
     double hits = 0.0;
     (*this)(start, &hits);
+    const double scale = similarityScale(start);
+    const double overlap = std::min(hits, areaRatio * scale * scale);
     this->Kept = std::max<size_t>(std::min<size_t>(10, this->Rays.size()),
       static_cast<size_t>(
-        (1.0 - this->TrimFraction) * hits * static_cast<double>(this->Rays.size())));
+        (1.0 - this->TrimFraction) * overlap * static_cast<double>(this->Rays.size())));
   }
 
-  /// Mean of the kept squared distances; also the share of rays that hit.
+  /// Mean of the kept squared distances, of both sides with addSuspectSide(); also the share of
+  /// rays that hit.
   double operator()(const Matrix4& suspectToReference, double* hitFraction = nullptr)
+  {
+    const Index hits = this->castRays(suspectToReference);
+    double sum = keptSum(this->Costs, this->Kept);
+    size_t kept = this->Kept;
+    if (this->Reference)
+    {
+      parallelFor(static_cast<Index>(this->SuspectPoints.size()), this->Threads,
+        [&](Index i)
+        {
+          const double d = std::min(this->Radius,
+            this->Reference->closestDistance(
+              transformPoint(suspectToReference, this->SuspectPoints[i])));
+          this->SuspectCosts[i] = d * d;
+        });
+      sum += keptSum(this->SuspectCosts, this->SuspectKept);
+      kept += this->SuspectKept;
+    }
+    if (hitFraction)
+    {
+      *hitFraction = static_cast<double>(hits) / static_cast<double>(this->Rays.size());
+    }
+    ++this->Evaluations;
+    return sum / static_cast<double>(kept);
+  }
+
+  Index evaluations() const { return this->Evaluations; }
+
+private:
+  /// Sum of the `kept` smallest of `costs`.
+  static double keptSum(const std::vector<double>& costs, size_t kept)
+  {
+    std::vector<double> sorted = costs;
+    kept = std::min(kept, sorted.size());
+    std::nth_element(sorted.begin(), sorted.begin() + kept, sorted.end());
+    return std::accumulate(sorted.begin(), sorted.begin() + kept, 0.0);
+  }
+
+  /// Each ray's cost into Costs; returns the number of rays that hit.
+  Index castRays(const Matrix4& suspectToReference)
   {
     const Matrix4 toSuspect = inverse(suspectToReference);
     const double scale = similarityScale(suspectToReference);
@@ -116,26 +186,9 @@ public:
           hitsPerChunk[chunk] += hit ? 1 : 0;
         }
       });
-    std::vector<double> sorted = this->Costs;
-    std::sort(sorted.begin(), sorted.end());
-    double sum = 0.0;
-    for (size_t i = 0; i < this->Kept; ++i)
-    {
-      sum += sorted[i];
-    }
-    if (hitFraction)
-    {
-      *hitFraction =
-        static_cast<double>(std::accumulate(hitsPerChunk.begin(), hitsPerChunk.end(), Index(0))) /
-        static_cast<double>(this->Rays.size());
-    }
-    ++this->Evaluations;
-    return sum / static_cast<double>(this->Kept);
+    return std::accumulate(hitsPerChunk.begin(), hitsPerChunk.end(), Index(0));
   }
 
-  Index evaluations() const { return this->Evaluations; }
-
-private:
   const std::vector<Ray>& Rays;
   const SurfaceQuery& Suspect;
   const double Radius;
@@ -143,6 +196,10 @@ private:
   const bool Equation9;
   size_t Kept;
   std::vector<double> Costs;
+  std::vector<Point3> SuspectPoints;
+  const SurfaceQuery* Reference = nullptr;
+  size_t SuspectKept = 0;
+  std::vector<double> SuspectCosts;
   Execution Threads;
   Index Evaluations = 0;
 };
@@ -448,6 +505,7 @@ struct AlignmentInputs
   std::vector<SurfaceSample> suspectSamples;
   Moments referenceMoments;
   Eigen::Vector3d center; ///< the reference's centroid: rotations turn about it
+  double areaRatio = 1.0; ///< the suspect's surface area over the reference's
   int threads = 1;
 };
 
@@ -483,13 +541,15 @@ AlignmentInputs prepareInputs(const SurfaceMesh& suspect, const SurfaceMesh& ref
     throw Error("a mesh without surface area cannot be aligned");
   }
   inputs.referenceMoments = moments(inputs.referenceSamples);
+  inputs.areaRatio =
+    surfaceArea(suspect.points, suspectSoup) / surfaceArea(reference.points, inputs.referenceSoup);
   inputs.center = inputs.referenceMoments.centroid;
   inputs.threads = resolvedThreadCount(execution);
   return inputs;
 }
 
 /// Moment candidates of the whole reference and of the reference cut by planes of 26
-/// directions keeping 50% to 90% of its samples, each against the suspect's moments.
+/// directions keeping 30% to 90% of its samples, each against the suspect's moments.
 std::vector<Matrix4> momentCandidatesOfCuts(const AlignmentInputs& inputs, bool scaling)
 {
   const std::vector<SurfaceSample>& samples = inputs.referenceSamples;
@@ -506,7 +566,7 @@ std::vector<Matrix4> momentCandidatesOfCuts(const AlignmentInputs& inputs, bool 
     }
     std::vector<double> sorted = projection;
     std::sort(sorted.begin(), sorted.end());
-    for (const double kept : { 0.5, 0.6, 0.7, 0.8, 0.9 })
+    for (const double kept : { 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9 })
     {
       const double cut = sorted[static_cast<size_t>(kept * (sorted.size() - 1))];
       for (size_t i = 0; i < projection.size(); ++i)
@@ -520,7 +580,7 @@ std::vector<Matrix4> momentCandidatesOfCuts(const AlignmentInputs& inputs, bool 
 }
 
 /**
- * The coarse step's starts for the fine step: up to 4 distinct candidates, best first. Every
+ * The coarse step's starts for the fine step: up to 12 distinct candidates, best first. Every
  * candidate is scored cheaply (48 suspect points), the best 40 again with 512, and a candidate
  * is kept when it differs from those kept in rotation, centre or scale.
  */
@@ -566,7 +626,7 @@ std::vector<Matrix4> momentStarts(const AlignmentInputs& inputs, const SurfaceQu
     {
       starts.push_back(candidates[c]);
     }
-    if (starts.size() == 4)
+    if (starts.size() == 12)
     {
       break;
     }
@@ -575,13 +635,14 @@ std::vector<Matrix4> momentStarts(const AlignmentInputs& inputs, const SurfaceQu
 }
 
 /**
- * The fine step from the starts: a wide search radius first, so that a rough start still hits,
- * and the starts compete on the error over all rays, so that one that sees less of the suspect
- * loses to one that sees more; then the user's radius twice, each time keeping the hits of the
- * fit so far. Sets the result's matrix, error, hit fraction and evaluations.
+ * The fine step from the starts: a wide search radius first, so that a rough start still hits;
+ * then the user's radius twice. Each fit keeps the hits of its start (FineError::keepHitsOf)
+ * and, for the default objective, scores both sides (FineError::addSuspectSide), so that no
+ * start wins by seeing parts that a crop removed. Sets the result's matrix, error, hit fraction
+ * and evaluations.
  */
 void fineFit(const std::vector<Ray>& rays, const SurfaceQuery& suspect,
-  const AlignmentInputs& inputs, const std::vector<Matrix4>& starts,
+  const SurfaceQuery& reference, const AlignmentInputs& inputs, const std::vector<Matrix4>& starts,
   const AlignmentOptions& options, AlignmentResult& result, const Progress& report)
 {
   const double radius = options.searchRadius * inputs.diagonal;
@@ -589,9 +650,16 @@ void fineFit(const std::vector<Ray>& rays, const SurfaceQuery& suspect,
   const nlopt::algorithm algorithm = fineAlgorithm(options);
   FineError wide(rays, suspect, std::max(radius, 0.15 * inputs.diagonal), options.trimFraction,
     inputs.threads, equation9);
+  FineError fine(rays, suspect, radius, options.trimFraction, inputs.threads, equation9);
+  if (!equation9)
+  {
+    wide.addSuspectSide(inputs.suspectSamples, options.numberOfSamples, reference);
+    fine.addSuspectSide(inputs.suspectSamples, options.numberOfSamples, reference);
+  }
   FineResult best{ identityMatrix(), std::numeric_limits<double>::infinity() };
   for (size_t s = 0; s < starts.size(); ++s)
   {
+    wide.keepHitsOf(starts[s], inputs.areaRatio);
     const FineResult trial = fineStep(wide, starts[s], options.allowScaling, inputs.center,
       inputs.diagonal, std::max(40, options.maximumIterations / 6), 1e-4, 0.8, 0.3, algorithm);
     if (trial.value < best.value)
@@ -600,11 +668,10 @@ void fineFit(const std::vector<Ray>& rays, const SurfaceQuery& suspect,
     }
     report(0.35 + 0.25 * static_cast<double>(s + 1) / static_cast<double>(starts.size()));
   }
-  FineError fine(rays, suspect, radius, options.trimFraction, inputs.threads, equation9);
-  fine.keepHitsOf(best.matrix);
+  fine.keepHitsOf(best.matrix, inputs.areaRatio);
   best = fineStep(fine, best.matrix, options.allowScaling, inputs.center, inputs.diagonal,
     options.maximumIterations, options.tolerance, 0.3, 0.1, algorithm);
-  fine.keepHitsOf(best.matrix);
+  fine.keepHitsOf(best.matrix, inputs.areaRatio);
   best = fineStep(fine, best.matrix, options.allowScaling, inputs.center, inputs.diagonal,
     options.maximumIterations / 2, options.tolerance, 0.05, 0.02, algorithm);
   result.matrix = best.matrix;
@@ -663,7 +730,30 @@ void fitPatches(const SurfaceMesh& reference, const SurfaceQuery& suspect,
   }
 }
 
+/// The share of the suspect's samples within AlignmentTrustRadius of the reference.
+double inlierFraction(
+  const Matrix4& suspectToReference, const AlignmentInputs& inputs, const SurfaceQuery& reference)
+{
+  const double reach = AlignmentTrustRadius * inputs.diagonal;
+  std::vector<char> inside(inputs.suspectSamples.size(), 0);
+  Execution threads;
+  threads.threads = inputs.threads;
+  parallelFor(static_cast<Index>(inside.size()), threads,
+    [&](Index i)
+    {
+      inside[i] = reference.closestDistance(
+                    transformPoint(suspectToReference, inputs.suspectSamples[i].position)) <= reach;
+    });
+  return static_cast<double>(std::count(inside.begin(), inside.end(), 1)) /
+    static_cast<double>(inside.size());
+}
+
 } // namespace
+
+bool alignmentTrusted(const AlignmentResult& result)
+{
+  return result.suspectInlierFraction >= TrustedInlierFraction;
+}
 
 double alignmentError(const SurfaceMesh& reference, const SurfaceQuery& suspectSurface,
   const Matrix4& suspectToReference, const AlignmentOptions& options)
@@ -700,7 +790,35 @@ AlignmentResult alignSurfaces(const SurfaceMesh& suspect, const SurfaceQuery& su
   report(0.35);
   const std::vector<Ray> rays =
     referenceRays(reference, inputs.referenceSoup, options.numberOfSamples, options);
-  fineFit(rays, suspectSurface, inputs, starts, options, result, report);
+  // The best 4 starts first; only when their fit cannot be trusted, the next 8, which a heavy
+  // crop sometimes needs, and the fit that puts more of the suspect on the reference wins.
+  const size_t first = std::min<size_t>(4, starts.size());
+  fineFit(rays, suspectSurface, referenceSurface, inputs,
+    std::vector<Matrix4>(starts.begin(), starts.begin() + first), options, result, report);
+  const auto judge = [&](AlignmentResult& fit)
+  {
+    fit.suspectInlierFraction = inlierFraction(fit.matrix, inputs, referenceSurface);
+    const double scale = similarityScale(fit.matrix);
+    fit.overlap = inputs.areaRatio * scale * scale;
+    fit.trusted = alignmentTrusted(fit);
+  };
+  judge(result);
+  if (!result.trusted && starts.size() > first)
+  {
+    AlignmentResult retry = result;
+    fineFit(rays, suspectSurface, referenceSurface, inputs,
+      std::vector<Matrix4>(starts.begin() + first, starts.end()), options, retry, report);
+    judge(retry);
+    retry.evaluations += result.evaluations;
+    if (retry.suspectInlierFraction > result.suspectInlierFraction)
+    {
+      result = retry;
+    }
+    else
+    {
+      result.evaluations = retry.evaluations;
+    }
+  }
   report(0.8);
   if (options.alignPerPatch && numberOfPatches > 0)
   {

@@ -66,6 +66,13 @@ struct AlignmentResult
   double error = 0.0;
   /// Share of the sample rays that hit the suspect.
   double hitFraction = 0.0;
+  /// Share of the suspect's sample points within AlignmentTrustRadius of the reference.
+  double suspectInlierFraction = 0.0;
+  /// The suspect's surface area over the reference's, at the fitted scale: the share of the
+  /// reference that the suspect can cover.
+  double overlap = 0.0;
+  /// Whether the fit can be trusted: see alignmentTrusted().
+  bool trusted = false;
   ///@{
   /// With alignPerPatch: each patch's suspect-to-reference transform and error (as `error`).
   std::vector<Matrix4> patchMatrices;
@@ -87,7 +94,7 @@ struct AlignmentResult
  * (the square root of the ratio of the covariances' traces) and a translation. The sign and
  * order of the axes are ambiguous, so all 24 proper rotations between the two frames are
  * candidates. Beyond the paper, moments of partial reference shapes are tried as well (the
- * reference cut by planes of 26 directions keeping 50% to 90% of its area), so that a cropped
+ * reference cut by planes of 26 directions keeping 30% to 90% of its area), so that a cropped
  * suspect finds the part of the reference it matches. Each candidate is scored by the trimmed
  * distance from suspect samples to the reference surface; the best few go on to the fine step,
  * and the one with the lowest fine error wins.
@@ -97,8 +104,15 @@ struct AlignmentResult
  * both ways up to the search radius, to the suspect surface. The error is the mean of the
  * squared distances (the paper sums them unsquared) with the largest `trimFraction` left
  * out (a miss counts as the search radius), so that cropped-away parts and outliers do not pull
- * the fit. It is minimised over rotation, translation and, optionally, uniform scale with
- * NLopt's BOBYQA, M. J. D. Powell's derivative-free trust-region method.
+ * the fit; the rays kept are counted among those that hit at the start, and at most the
+ * suspect's share of the reference's area. Beyond the paper, the squared distances from Sobol
+ * points of the suspect to the nearest point of the reference (trimmed alike) join the mean: a
+ * cropped suspect lies wholly on the reference, so that side sees no gap, and a fit that slides
+ * or grows the suspect over the cropped-away part pays for it. It is minimised over rotation,
+ * translation and, optionally, uniform scale with NLopt's BOBYQA, M. J. D. Powell's
+ * derivative-free trust-region method. The best 4 coarse candidates are fitted; when that fit
+ * is not trusted (alignmentTrusted()), the next 8 are, and the fit that puts more of the suspect
+ * on the reference wins.
  *
  * With alignPerPatch, each patch of `referencePatchIds` is then fitted on its own from the global
  * result, using only its triangles; a patch that the suspect mostly misses keeps the global
@@ -118,6 +132,20 @@ AlignmentResult alignSurfaces(const SurfaceMesh& suspect, const SurfaceQuery& su
   const SurfaceMesh& reference, const SurfaceQuery& referenceSurface,
   const std::vector<Index>& referencePatchIds, Index numberOfPatches,
   const AlignmentOptions& options, const Execution& execution = {});
+
+/// Distance, in reference diagonals, within which a suspect point counts as lying on the
+/// reference: 2.5 times the largest vertex MRMS at which the benchmark still reads a watermark
+/// (0.0041 of the diagonal, windowed-sinc smoothing at pass band 0.02, Documentation/trials.csv),
+/// and a fifth of the default search radius.
+inline constexpr double AlignmentTrustRadius = 0.01;
+/// Smallest share of the suspect's points on the reference for a trusted fit. A suspect is the
+/// reference attacked, so after a right fit nearly all of it lies on the reference, whatever was
+/// cropped; a fit that put a part on the wrong part of the reference leaves much of it off.
+inline constexpr double TrustedInlierFraction = 0.9;
+
+/// Whether `result` can be trusted: at least TrustedInlierFraction of the suspect within
+/// AlignmentTrustRadius of the reference.
+bool alignmentTrusted(const AlignmentResult& result);
 
 /// The fine step's error of a transform (as AlignmentResult::error), for tests and diagnostics.
 double alignmentError(const SurfaceMesh& reference, const SurfaceQuery& suspectSurface,

@@ -139,8 +139,9 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     The suspect is first aligned to the reference and resampled onto its connectivity, as
     `spectral-watermark extract` does; pass align=False or resample=False when it is known to be
     in place or to share the reference's cells. Returns a dictionary with message, detected,
-    verified (detected, and the message's checksum matches), score, false_alarm_probability and,
-    when `expected` is given, bit_errors. The method is the
+    verified (detected, and the message's checksum matches), alignment_ok (False when the
+    alignment put much of the suspect off the reference, so that a failed read may be the
+    alignment's fault), score, false_alarm_probability and, when `expected` is given, bit_errors. The method is the
     one the reference records; naming the other one ("spectralwatermark" or "ohbuchi2002") is an
     error.
     """
@@ -148,6 +149,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     reference = _polydata(reference)
     current = _polydata(suspect)
     keep = []  # the filters own the intermediate outputs
+    alignment_ok = True
     if align:
         aligner = vtkMeshAlignPowell()
         aligner.SetSuspectData(current)
@@ -157,6 +159,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
         _run(aligner)
         keep.append(aligner)
         current = aligner.GetOutput()
+        alignment_ok = bool(_field(current, "AlignmentTrusted"))
     if resample and not vtkConnectivityResample.HasSameCells(reference, current):
         resampler = vtkConnectivityResample()
         resampler.SetReferenceData(reference)
@@ -178,6 +181,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
         "message": _field(out, "Message"),
         "detected": bool(_field(out, "Detected")),
         "verified": bool(_field(out, "Verified")),
+        "alignment_ok": alignment_ok,
         "score": _field(out, "DetectionScore"),
         "false_alarm_probability": _field(out, "FalseAlarmProbability"),
     }
