@@ -180,7 +180,7 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   report["aligned"] = !options.noAlign;
   report["resampled"] = steps.resampled;
   report["alignment_error"] = steps.alignmentError;
-  report["alignment_ok"] = options.noAlign || steps.alignmentTrusted;
+  report["alignment_ok"] = steps.alignmentTrusted;
   report["alignment_inliers"] = steps.inlierFraction;
   report["alignment_overlap"] = steps.overlap;
   report["alignment_matrix"] = steps.matrix;

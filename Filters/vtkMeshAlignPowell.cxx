@@ -79,7 +79,8 @@ void writeAligned(vtkPolyData* suspect, const std::vector<swm::Point3>& points,
   fields->AddArray(newDoubleArray("AlignmentHitFraction", { result.hitFraction }));
   fields->AddArray(newDoubleArray("AlignmentInlierFraction", { result.suspectInlierFraction }));
   fields->AddArray(newDoubleArray("AlignmentOverlap", { result.overlap }));
-  fields->AddArray(newDoubleArray("AlignmentTrusted", { result.trusted ? 1.0 : 0.0 }));
+  fields->AddArray(
+    newDoubleArray("AlignmentTrusted", { swm::alignmentTrusted(result) ? 1.0 : 0.0 }));
   if (perPatch)
   {
     fields->AddArray(swm::bridge::newMatrixArray("PatchAlignmentMatrices", result.patchMatrices));

@@ -160,7 +160,7 @@ TEST(Alignment, RecoversHalfTheSurfaceMovedByASimilarityAndTrustsIt)
     EXPECT_LT(result.error, 1e-4) << "cut " << k;
     EXPECT_GT(result.suspectInlierFraction, 0.99) << "cut " << k;
     EXPECT_NEAR(result.overlap, 0.5, 0.1) << "cut " << k;
-    EXPECT_TRUE(result.trusted) << "cut " << k;
+    EXPECT_TRUE(swm::alignmentTrusted(result)) << "cut " << k;
   }
 }
 
@@ -182,13 +182,11 @@ TEST(Alignment, AFitThatPutsTheSuspectOffTheReferenceIsNotTrusted)
   const swm::AlignmentResult result =
     swm::alignSurfaces(suspect, suspectSurface, reference, referenceSurface, {}, 0, options);
   EXPECT_LT(result.suspectInlierFraction, swm::TrustedInlierFraction);
-  EXPECT_FALSE(result.trusted);
   EXPECT_FALSE(swm::alignmentTrusted(result));
   // The same half with the moment search is found, and trusted.
   options.coarse = swm::AlignmentOptions::Coarse::Moments;
-  EXPECT_TRUE(
-    swm::alignSurfaces(suspect, suspectSurface, reference, referenceSurface, {}, 0, options)
-      .trusted);
+  EXPECT_TRUE(swm::alignmentTrusted(
+    swm::alignSurfaces(suspect, suspectSurface, reference, referenceSurface, {}, 0, options)));
 }
 
 TEST(Alignment, InitialAndNoneStartWhereTheyAreTold)

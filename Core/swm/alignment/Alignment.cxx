@@ -31,6 +31,22 @@ struct Ray
   Point3 normal;
 };
 
+/// The distance from each of the first `count` samples, moved by `suspectToReference`, to the
+/// nearest point of the reference.
+std::vector<double> distancesToReference(const Matrix4& suspectToReference,
+  const std::vector<SurfaceSample>& samples, Index count, const SurfaceQuery& reference,
+  const Execution& threads)
+{
+  std::vector<double> distances(std::min<Index>(count, static_cast<Index>(samples.size())));
+  parallelFor(static_cast<Index>(distances.size()), threads,
+    [&](Index i)
+    {
+      distances[i] =
+        reference.closestDistance(transformPoint(suspectToReference, samples[i].position));
+    });
+  return distances;
+}
+
 /// The fine step's error of a suspect-to-reference transform: the trimmed mean of squared
 /// along-ray distances, or the paper's eq. 9 (unsquared point-to-plane, untrimmed) per ray.
 class FineError
@@ -62,16 +78,11 @@ public:
   void addSuspectSide(
     const std::vector<SurfaceSample>& points, Index count, const SurfaceQuery& reference)
   {
-    this->SuspectPoints.clear();
-    for (Index i = 0; i < std::min<Index>(count, static_cast<Index>(points.size())); ++i)
-    {
-      this->SuspectPoints.push_back(points[i].position);
-    }
+    this->SuspectPoints = &points;
+    this->SuspectCount = std::min<Index>(count, static_cast<Index>(points.size()));
     this->Reference = &reference;
-    this->SuspectKept = std::max<size_t>(1,
-      static_cast<size_t>(
-        (1.0 - this->TrimFraction) * static_cast<double>(this->SuspectPoints.size())));
-    this->SuspectCosts.resize(this->SuspectPoints.size());
+    this->SuspectKept = std::max<size_t>(
+      1, static_cast<size_t>((1.0 - this->TrimFraction) * static_cast<double>(this->SuspectCount)));
   }
 
   /**
@@ -109,15 +120,14 @@ public:
     size_t kept = this->Kept;
     if (this->Reference)
     {
-      parallelFor(static_cast<Index>(this->SuspectPoints.size()), this->Threads,
-        [&](Index i)
-        {
-          const double d = std::min(this->Radius,
-            this->Reference->closestDistance(
-              transformPoint(suspectToReference, this->SuspectPoints[i])));
-          this->SuspectCosts[i] = d * d;
-        });
-      sum += keptSum(this->SuspectCosts, this->SuspectKept);
+      std::vector<double> costs = distancesToReference(suspectToReference, *this->SuspectPoints,
+        this->SuspectCount, *this->Reference, this->Threads);
+      for (double& d : costs)
+      {
+        const double capped = std::min(this->Radius, d);
+        d = capped * capped;
+      }
+      sum += keptSum(costs, this->SuspectKept);
       kept += this->SuspectKept;
     }
     if (hitFraction)
@@ -196,10 +206,10 @@ private:
   const bool Equation9;
   size_t Kept;
   std::vector<double> Costs;
-  std::vector<Point3> SuspectPoints;
+  const std::vector<SurfaceSample>* SuspectPoints = nullptr;
+  Index SuspectCount = 0;
   const SurfaceQuery* Reference = nullptr;
   size_t SuspectKept = 0;
-  std::vector<double> SuspectCosts;
   Execution Threads;
   Index Evaluations = 0;
 };
@@ -446,14 +456,12 @@ void momentCandidates(
 double candidateScore(const Matrix4& m, const std::vector<SurfaceSample>& suspect, Index count,
   const SurfaceQuery& reference, const Execution& threads)
 {
-  const Index n = std::min<Index>(count, static_cast<Index>(suspect.size()));
-  std::vector<double> costs(n);
-  parallelFor(n, threads,
-    [&](Index i)
-    {
-      const double d = reference.closestDistance(transformPoint(m, suspect[i].position));
-      costs[i] = d * d;
-    });
+  std::vector<double> costs = distancesToReference(m, suspect, count, reference, threads);
+  const Index n = static_cast<Index>(costs.size());
+  for (double& d : costs)
+  {
+    d *= d;
+  }
   std::sort(costs.begin(), costs.end());
   const Index kept = std::max<Index>(1, (3 * n) / 4);
   return std::accumulate(costs.begin(), costs.begin() + kept, 0.0) / static_cast<double>(kept);
@@ -735,17 +743,13 @@ double inlierFraction(
   const Matrix4& suspectToReference, const AlignmentInputs& inputs, const SurfaceQuery& reference)
 {
   const double reach = AlignmentTrustRadius * inputs.diagonal;
-  std::vector<char> inside(inputs.suspectSamples.size(), 0);
   Execution threads;
   threads.threads = inputs.threads;
-  parallelFor(static_cast<Index>(inside.size()), threads,
-    [&](Index i)
-    {
-      inside[i] = reference.closestDistance(
-                    transformPoint(suspectToReference, inputs.suspectSamples[i].position)) <= reach;
-    });
-  return static_cast<double>(std::count(inside.begin(), inside.end(), 1)) /
-    static_cast<double>(inside.size());
+  const std::vector<double> distances = distancesToReference(suspectToReference,
+    inputs.suspectSamples, static_cast<Index>(inputs.suspectSamples.size()), reference, threads);
+  return static_cast<double>(std::count_if(
+           distances.begin(), distances.end(), [&](double d) { return d <= reach; })) /
+    static_cast<double>(distances.size());
 }
 
 } // namespace
@@ -800,24 +804,20 @@ AlignmentResult alignSurfaces(const SurfaceMesh& suspect, const SurfaceQuery& su
     fit.suspectInlierFraction = inlierFraction(fit.matrix, inputs, referenceSurface);
     const double scale = similarityScale(fit.matrix);
     fit.overlap = inputs.areaRatio * scale * scale;
-    fit.trusted = alignmentTrusted(fit);
   };
   judge(result);
-  if (!result.trusted && starts.size() > first)
+  if (!alignmentTrusted(result) && starts.size() > first)
   {
+    const Index evaluations = result.evaluations;
     AlignmentResult retry = result;
     fineFit(rays, suspectSurface, referenceSurface, inputs,
       std::vector<Matrix4>(starts.begin() + first, starts.end()), options, retry, report);
     judge(retry);
-    retry.evaluations += result.evaluations;
     if (retry.suspectInlierFraction > result.suspectInlierFraction)
     {
       result = retry;
     }
-    else
-    {
-      result.evaluations = retry.evaluations;
-    }
+    result.evaluations = evaluations + retry.evaluations;
   }
   report(0.8);
   if (options.alignPerPatch && numberOfPatches > 0)

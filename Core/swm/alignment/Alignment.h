@@ -71,8 +71,6 @@ struct AlignmentResult
   /// The suspect's surface area over the reference's, at the fitted scale: the share of the
   /// reference that the suspect can cover.
   double overlap = 0.0;
-  /// Whether the fit can be trusted: see alignmentTrusted().
-  bool trusted = false;
   ///@{
   /// With alignPerPatch: each patch's suspect-to-reference transform and error (as `error`).
   std::vector<Matrix4> patchMatrices;

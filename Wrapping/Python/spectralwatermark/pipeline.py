@@ -141,9 +141,9 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     in place or to share the reference's cells. Returns a dictionary with message, detected,
     verified (detected, and the message's checksum matches), alignment_ok (False when the
     alignment put much of the suspect off the reference, so that a failed read may be the
-    alignment's fault), score, false_alarm_probability and, when `expected` is given, bit_errors. The method is the
-    one the reference records; naming the other one ("spectralwatermark" or "ohbuchi2002") is an
-    error.
+    alignment's fault), score, false_alarm_probability and, when `expected` is given,
+    bit_errors. The method is the one the reference records; naming the other one
+    ("spectralwatermark" or "ohbuchi2002") is an error.
     """
     method_value = _method(method, from_reference=True)
     reference = _polydata(reference)
