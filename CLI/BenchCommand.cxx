@@ -22,6 +22,7 @@ struct BenchOptions
   std::vector<std::string> only;
   bool timingOnly = false;
   bool seedsGiven = false;
+  std::string code = defaultChannelCodeName();
 };
 
 std::vector<std::string> modelNames()
@@ -54,6 +55,7 @@ std::string describe(const BenchOptions& options)
   }
   line += options.seedsGiven ? " --seeds " + std::to_string(s.seeds) : "";
   line += s.threads ? " --threads " + std::to_string(s.threads) : "";
+  line += options.code != defaultChannelCodeName() ? " --code " + options.code : "";
   // Only the file's name: where it lies is this machine's business.
   line += s.horse.empty() ? "" : " --horse " + std::filesystem::path(s.horse).filename().string();
   return line;
@@ -67,6 +69,7 @@ void runBench(BenchOptions& options)
   {
     options.only.push_back("timing");
   }
+  s.channelCode = channelCodeProperty(options.code);
   s.commandLine = describe(options);
   if (!options.only.empty())
   {
@@ -140,6 +143,8 @@ void addBenchCommand(CLI::App& app)
   command->add_option("--repeats", s.timingRepeats, "Runs per timing; medians are reported")
     ->capture_default_str()
     ->check(CLI::Range(1, 100));
+  addChannelCodeOption(command, options->code,
+    "The grid's channel code (the paper's experiments keep the paper's repetition)");
   command->add_option("--threads", s.threads, "Threads for the grid; 0 uses all cores")
     ->capture_default_str()
     ->check(CLI::Range(0, 1024));

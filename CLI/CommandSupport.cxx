@@ -10,16 +10,19 @@
 #include "vtkMessageCollector.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSpectralWatermarkEmbed.h"
 #include "vtkWatermarkPatchFilter.h"
 
 #include "swm/Method.h"
 #include "swm/Types.h"
+#include "swm/watermark/ChannelCode.h"
 #include "swm/watermark/KeyFile.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -244,6 +247,43 @@ void addPresetOption(CLI::App* command, std::string& preset, const std::string& 
 int presetMethod(const std::string& preset)
 {
   return preset.empty() ? -1 : static_cast<int>(swm::parseMethod(preset));
+}
+
+void addChannelCodeOption(CLI::App* command, std::string& code, const std::string& what)
+{
+  command->add_option("--code", code, what)
+    ->capture_default_str()
+    ->check(CLI::IsMember(
+      { std::string(AutomaticChannelCode), swm::channelCodeName(swm::ChannelCode::Repetition),
+        swm::channelCodeName(swm::ChannelCode::Convolutional) },
+      CLI::ignore_case));
+}
+
+int channelCodeProperty(const std::string& code)
+{
+  std::string lower = code;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == AutomaticChannelCode)
+  {
+    return vtkSpectralWatermarkEmbed::CHANNEL_CODE_AUTOMATIC;
+  }
+  return swm::parseChannelCode(lower) == swm::ChannelCode::Convolutional
+    ? vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL
+    : vtkSpectralWatermarkEmbed::CHANNEL_CODE_REPETITION;
+}
+
+std::string defaultChannelCodeName()
+{
+  switch (vtkNew<vtkSpectralWatermarkEmbed>()->GetChannelCode())
+  {
+    case vtkSpectralWatermarkEmbed::CHANNEL_CODE_REPETITION:
+      return swm::channelCodeName(swm::ChannelCode::Repetition);
+    case vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL:
+      return swm::channelCodeName(swm::ChannelCode::Convolutional);
+    default:
+      return AutomaticChannelCode;
+  }
 }
 
 Displacement vertexDisplacement(vtkPolyData* original, vtkPolyData* moved)

@@ -110,6 +110,19 @@ void addPresetOption(CLI::App* command, std::string& preset, const std::string& 
 /// The filters' `Method` value of a preset name: -1 (from the reference) for an empty one.
 int presetMethod(const std::string& preset);
 
+/// The `--code` value that leaves the choice to vtkSpectralWatermarkEmbed.
+constexpr const char* AutomaticChannelCode = "automatic";
+
+/// The `--code NAME` option (automatic, repetition or convolutional, see swm::ChannelCode) into
+/// `code`, whose value on entry is the default shown.
+void addChannelCodeOption(CLI::App* command, std::string& code, const std::string& what);
+
+/// vtkSpectralWatermarkEmbed's `ChannelCode` value of a code name.
+int channelCodeProperty(const std::string& code);
+
+/// The code name of vtkSpectralWatermarkEmbed's default `ChannelCode`.
+std::string defaultChannelCodeName();
+
 /// RMS and maximum distance between corresponding points of two meshes with the same points,
 /// as percentages of the first one's bounding-box diagonal.
 struct Displacement

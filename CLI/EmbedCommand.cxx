@@ -13,6 +13,7 @@
 #include "vtkPolyData.h"
 
 #include "swm/Method.h"
+#include "swm/watermark/ChannelCode.h"
 #include "swm/watermark/KeyFile.h"
 
 #include <CLI/CLI.hpp>
@@ -43,6 +44,7 @@ struct EmbedOptions
   int chipRate = vtkNew<vtkSpectralWatermarkEmbed>()->GetChipRate();
   int bandStart = vtkNew<vtkSpectralWatermarkEmbed>()->GetBandStart();
   std::string preset = swm::methodName(swm::Method::SpectralWatermark);
+  std::string code = defaultChannelCodeName();
   int threads = 0;
   bool force = false;
   bool skipMetrics = false;
@@ -83,6 +85,7 @@ void runEmbed(const EmbedOptions& options)
   embed->SetChipRate(options.chipRate);
   embed->SetBandStart(options.bandStart);
   embed->SetMethod(presetMethod(options.preset));
+  embed->SetChannelCode(channelCodeProperty(options.code));
   embed->SetNumberOfThreads(options.threads);
   update(embed);
   const double seconds =
@@ -126,9 +129,18 @@ void runEmbed(const EmbedOptions& options)
     chipRate, bandStart, bandStart + bandLength - 1,
     fields->GetArray("WatermarkStrength")->GetTuple1(0), alpha,
     options.targetMRMSPercent > 0 ? ", for the target MRMS" : "");
-  std::printf("carried: every patch holds all %.0f bits; %.0f chips in all (%.0f bits x %d x "
+  const bool convolutional = fields->GetArray("WatermarkChannelCode") &&
+    fields->GetArray("WatermarkChannelCode")->GetTuple1(0) ==
+      vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL;
+  const std::string code = convolutional ? " as the " +
+      std::to_string(swm::channelLength(
+        swm::ChannelCode::Convolutional, static_cast<swm::Index>(bits + checksumBits))) +
+      " channel bits of the convolutional code"
+                                         : std::string(", each repeated");
+  std::printf("carried: every patch holds all %.0f bits%s; %.0f chips in all (%.0f bits x %d x "
               "3 axes x %lld patches)\n",
-    bits + checksumBits, bandLength * 3 * patchCount, bits + checksumBits, chipRate, patchCount);
+    bits + checksumBits, code.c_str(), bandLength * 3 * patchCount, bits + checksumBits, chipRate,
+    patchCount);
   const Displacement moved = vertexDisplacement(reference, watermarked);
   std::printf("distortion: RMS vertex displacement %.4f%% of the bounding-box diagonal, "
               "maximum %.4f%%\n",
@@ -197,6 +209,11 @@ void addEmbedCommand(CLI::App& app)
   command->add_option("--band-start", options->bandStart, "First spectral coefficient used")
     ->capture_default_str()
     ->check(CLI::Range(1, 1 << 20));
+  addChannelCodeOption(command, options->code,
+    "How the payload becomes the bits the chips carry: repetition, or the rate-1/2 "
+    "convolutional code with soft Viterbi decoding over the same coefficients (chip rate 3 or "
+    "more); automatic takes the code when the band holds it; not used with --preset "
+    "ohbuchi2002");
   addPresetOption(command, options->preset,
     "Whose choices: spectralwatermark, or ohbuchi2002 for the paper as written (contiguous "
     "chips, one sequence for the three axes, plain synthesis, the band from coefficient 0, both "

@@ -20,6 +20,7 @@ add_library(swm_core SHARED
   swm/spectrum/Spectrum.cxx
   swm/spectrum/SpectrumCache.cxx
   swm/spectrum/SpectrumSlicing.cxx
+  swm/watermark/ChannelCode.cxx
   swm/watermark/ChipSequence.cxx
   swm/watermark/Embedding.cxx
   swm/watermark/Extraction.cxx

@@ -36,12 +36,19 @@ const char* const StrengthName = "WatermarkStrength";
 const char* const AlphaName = "WatermarkAlpha";
 const char* const MethodName = "WatermarkMethod";
 const char* const ChecksumBitsName = "WatermarkChecksumBits";
+const char* const ChannelCodeName = "WatermarkChannelCode";
 
 /// Whether a format version records WatermarkMethod.
 bool recordsMethod(double version)
 {
   return version == ReferenceFormatVersionWithMethod ||
-    version == ReferenceFormatVersionWithChecksum;
+    version == ReferenceFormatVersionWithChecksum || version == ReferenceFormatVersionWithCode;
+}
+
+/// Whether a format version records WatermarkChecksumBits.
+bool recordsChecksum(double version)
+{
+  return version == ReferenceFormatVersionWithChecksum || version == ReferenceFormatVersionWithCode;
 }
 
 void addInteger(vtkFieldData* fieldData, const char* name, vtkIdType value)
@@ -88,23 +95,28 @@ bool wholeNumber(double value)
 const char* const ReferenceFieldNames[] = { "PatchCenterIds", "PatchSizes",
   "WatermarkFormatVersion", "WatermarkMessageLength", "WatermarkChipRate", "WatermarkBandStart",
   "WatermarkBandLength", "WatermarkStrength", "WatermarkAlpha", "WatermarkMethod",
-  "WatermarkChecksumBits" };
+  "WatermarkChecksumBits", "WatermarkChannelCode" };
 const int NumberOfReferenceFieldNames =
   static_cast<int>(sizeof(ReferenceFieldNames) / sizeof(ReferenceFieldNames[0]));
 
 void writeReferenceFields(vtkFieldData* fieldData, const WatermarkLayout& layout, double strength)
 {
-  const int version = layout.checksumBits > 0    ? ReferenceFormatVersionWithChecksum
-    : layout.method != Method::SpectralWatermark ? ReferenceFormatVersionWithMethod
-                                                 : ReferenceFormatVersion;
+  const int version = layout.code != ChannelCode::Repetition ? ReferenceFormatVersionWithCode
+    : layout.checksumBits > 0                                ? ReferenceFormatVersionWithChecksum
+    : layout.method != Method::SpectralWatermark             ? ReferenceFormatVersionWithMethod
+                                                             : ReferenceFormatVersion;
   addInteger(fieldData, FormatVersionName, version);
   if (recordsMethod(version))
   {
     addInteger(fieldData, MethodName, static_cast<int>(layout.method));
   }
-  if (version == ReferenceFormatVersionWithChecksum)
+  if (recordsChecksum(version))
   {
     addInteger(fieldData, ChecksumBitsName, layout.checksumBits);
+  }
+  if (version == ReferenceFormatVersionWithCode)
+  {
+    addInteger(fieldData, ChannelCodeName, static_cast<int>(layout.code));
   }
   addInteger(fieldData, MessageLengthName, layout.messageLength);
   addInteger(fieldData, ChipRateName, layout.chipRate);
@@ -181,7 +193,7 @@ bool readMethod(vtkPolyData* reference, Method& method, std::string& error)
   }
   const double v = version->GetTuple1(0);
   const bool known = value == static_cast<double>(static_cast<int>(Method::Ohbuchi2002)) ||
-    (v == ReferenceFormatVersionWithChecksum &&
+    (recordsChecksum(v) &&
       value == static_cast<double>(static_cast<int>(Method::SpectralWatermark)));
   if (!known)
   {
@@ -221,6 +233,44 @@ bool resolveMethod(int property, vtkPolyData* reference, Method& method, std::st
   return true;
 }
 
+namespace
+{
+
+/// The code a reference records: repetition before format version 4.
+bool readChannelCode(
+  vtkFieldData* fields, double version, WatermarkLayout& layout, std::string& error)
+{
+  layout.code = ChannelCode::Repetition;
+  if (version != ReferenceFormatVersionWithCode)
+  {
+    if (fields->GetArray(ChannelCodeName))
+    {
+      error = "the reference records a channel code but not format version " +
+        std::to_string(ReferenceFormatVersionWithCode) + ": it is damaged";
+      return false;
+    }
+    return true;
+  }
+  double value = 0.0;
+  if (!scalar(fields, ChannelCodeName, value, error))
+  {
+    return false;
+  }
+  if (value != static_cast<double>(static_cast<int>(ChannelCode::Convolutional)) ||
+    layout.method != Method::SpectralWatermark)
+  {
+    std::ostringstream text;
+    text << "the reference records the channel code " << value
+         << ", which is not one that format version " << version << " records for its method";
+    error = text.str();
+    return false;
+  }
+  layout.code = ChannelCode::Convolutional;
+  return true;
+}
+
+} // namespace
+
 bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& error)
 {
   vtkFieldData* fields = reference->GetFieldData();
@@ -234,7 +284,7 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   {
     std::ostringstream text;
     text << "the reference has format version " << version << ", and this build reads versions "
-         << ReferenceFormatVersion << " to " << ReferenceFormatVersionWithChecksum;
+         << ReferenceFormatVersion << " to " << ReferenceFormatVersionWithCode;
     error = text.str();
     return false;
   }
@@ -242,8 +292,12 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   {
     return false;
   }
+  if (!readChannelCode(fields, version, info.layout, error))
+  {
+    return false;
+  }
   double checksumBits = 0.0;
-  if (version == ReferenceFormatVersionWithChecksum)
+  if (recordsChecksum(version))
   {
     if (!scalar(fields, ChecksumBitsName, checksumBits, error))
     {
@@ -278,6 +332,8 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
     messageLength < 1 || chipRate < 1 ||
     bandStart < (info.layout.method == Method::Ohbuchi2002 ? 0 : 1) || !(alpha > 0.0) ||
     !(strength > 0.0) || bandLength != (messageLength + checksumBits) * chipRate ||
+    bandLength < static_cast<double>(channelLength(
+                   info.layout.code, static_cast<Index>(messageLength + checksumBits))) ||
     bandStart + bandLength > static_cast<double>(reference->GetNumberOfPoints()))
   {
     error = "the reference's watermark fields are inconsistent (message length, chip rate, band "

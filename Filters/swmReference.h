@@ -28,6 +28,10 @@ constexpr int ReferenceFormatVersionWithMethod = 2;
 /// `WatermarkMethod` and `WatermarkChecksumBits`, and builds that predate checksums refuse it
 /// rather than read the checksum as part of the message.
 constexpr int ReferenceFormatVersionWithChecksum = 3;
+/// Format of a reference whose channel bits are the payload under a code other than
+/// repetition: it adds `WatermarkChannelCode` to version 3, and builds that predate codes
+/// refuse it rather than read the code's channel bits as the payload.
+constexpr int ReferenceFormatVersionWithCode = 4;
 
 /// The names of everything the embedding adds: the published mesh must carry none of them.
 extern const char* const PatchIdName;

@@ -160,6 +160,15 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
     layout.chipRate = swm::automaticChipRate(
       static_cast<swm::Index>(smallest), layout.payloadLength(), layout.bandStart);
   }
+  layout.code =
+    layout.method != swm::Method::Ohbuchi2002 && this->ChannelCode != CHANNEL_CODE_REPETITION
+    ? swm::ChannelCode::Convolutional
+    : swm::ChannelCode::Repetition;
+  if (this->ChannelCode == CHANNEL_CODE_AUTOMATIC && layout.bandLength() < layout.channelLength())
+  {
+    // Too few chips for the code's channel bits: each payload bit is repeated instead.
+    layout.code = swm::ChannelCode::Repetition;
+  }
   layout.alpha = this->Strength * swm::longestBoundingBoxEdge(mesh.points);
   if (!(layout.alpha > 0.0))
   {
@@ -197,4 +206,5 @@ void vtkSpectralWatermarkEmbed::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetMRMS: " << this->TargetMRMS << "\n";
   os << indent << "BandStart: " << this->BandStart << "\n";
   os << indent << "Method: " << this->Method << "\n";
+  os << indent << "ChannelCode: " << this->ChannelCode << "\n";
 }

@@ -8,12 +8,13 @@
  * sections 2.2 to 2.4. Its input is the output of vtkWatermarkPatchFilter, or any mesh with the
  * point array `PatchId` and the field array `PatchCenterIds`. For each patch it computes the
  * lowest eigenvectors of the patch's Kirchhoff matrix (its mesh spectrum), appends a 16-bit
- * checksum (CRC-16) to the message so that extraction can verify it, repeats each bit of that
- * payload ChipRate times, maps it to +1/-1, multiplies it by a keyed pseudo-random +1/-1 sequence
- * and by alpha = Strength x (the longest edge of the model's bounding box), and adds the result to
- * the spectral coefficients of x, y and z from BandStart on. Every patch carries the whole
- * message; only patch vertices move, and the displacement fades out over each patch's two outer
- * rings so that patch borders leave no step.
+ * checksum (CRC-16) to the message so that extraction can verify it, encodes that payload with
+ * the ChannelCode into channel bits, spreads them over the payload's bits times ChipRate
+ * coefficients, maps each to +1/-1, multiplies it by a keyed pseudo-random +1/-1 sequence and by
+ * alpha = Strength x (the longest edge of the model's bounding box), and adds the result to the
+ * spectral coefficients of x, y and z from BandStart on. Every patch carries the whole message;
+ * only patch vertices move, and the displacement fades out over each patch's two outer rings so
+ * that patch borders leave no step.
  *
  * Output port 0, "Watermarked", is the mesh to publish: the input's points (moved) in the same
  * order, its cells and its arrays, with `Normals` recomputed where the input had them. It carries
@@ -23,8 +24,9 @@
  * Output port 1, "Reference", is the original mesh with `PatchId`, `PatchCenterIds` and the
  * field arrays extraction needs: `WatermarkFormatVersion`, `WatermarkMessageLength`,
  * `WatermarkChipRate`, `WatermarkBandStart`, `WatermarkBandLength`, `WatermarkStrength`,
- * `WatermarkAlpha`, `WatermarkMethod` and `WatermarkChecksumBits` (format version 3; the
- * paper's method, which has no checksum, writes version 2 without the last). It never holds the
+ * `WatermarkAlpha`, `WatermarkMethod`, `WatermarkChecksumBits` and `WatermarkChannelCode`
+ * (format version 4; a repeated payload writes version 3 without the last, and the paper's
+ * method, which has no checksum, version 2 without the last two). It never holds the
  * key; the owner keeps it with the key.
  *
  * The key comes from Key or KeyFile (see vtkSpectralWatermarkKeyedAlgorithm). The same input,
@@ -115,6 +117,31 @@ public:
   vtkGetMacro(Method, int);
   ///@}
 
+  /// The channel codes of ChannelCode.
+  enum ChannelCodes
+  {
+    CHANNEL_CODE_AUTOMATIC = -1,
+    CHANNEL_CODE_REPETITION = 0,
+    CHANNEL_CODE_CONVOLUTIONAL = 1
+  };
+
+  ///@{
+  /**
+   * How the payload becomes the bits the chips carry (see swm::ChannelCode):
+   * CHANNEL_CODE_REPETITION repeats each payload bit over its chips; CHANNEL_CODE_CONVOLUTIONAL
+   * encodes the payload with the rate-1/2, constraint-length-7 convolutional code and repeats
+   * its channel bits over the same band, and extraction decodes it by soft-decision Viterbi.
+   * Both use payload x ChipRate coefficients; the convolutional code needs about 2.2 chips per
+   * payload bit (a chip rate of 3 or more). CHANNEL_CODE_AUTOMATIC, the default, takes the
+   * convolutional code when the band holds it and repetition otherwise: on the benchmark's grid
+   * the code reads more cells without a bit error, and loses more bits in the cells it fails
+   * (see the README's "Channel code"). The reference records the code (format version 4 for the
+   * convolutional code). Not used with METHOD_OHBUCHI2002, which repeats.
+   */
+  vtkSetClampMacro(ChannelCode, int, CHANNEL_CODE_AUTOMATIC, CHANNEL_CODE_CONVOLUTIONAL);
+  vtkGetMacro(ChannelCode, int);
+  ///@}
+
 protected:
   vtkSpectralWatermarkEmbed();
   ~vtkSpectralWatermarkEmbed() override;
@@ -135,6 +162,7 @@ protected:
   double TargetMRMS = 0.0;
   int BandStart = 1;
   int Method = METHOD_SPECTRAL_WATERMARK;
+  int ChannelCode = CHANNEL_CODE_AUTOMATIC;
   ///@}
 
 private:

@@ -11,14 +11,17 @@
  *
  * For each reference patch the suspect's and the reference's coordinates are projected onto
  * the reference patch's eigenbasis, the coefficient changes are correlated with the key's chip
- * sequences over each bit's chips and the three axes, and the patches' correlations are summed,
- * each weighted by the share of its vertices that were really sampled (the suspect's point array
- * `ResampleHit`, when present). Each bit is the sign of its summed correlation.
+ * sequences over each channel bit's chips and the three axes, and the patches' correlations are
+ * summed, each weighted by the share of its vertices that were really sampled (the suspect's
+ * point array `ResampleHit`, when present). The reference's channel code decodes the payload from
+ * those sums: under repetition each bit is the sign of its sum, and under the convolutional code
+ * a soft-decision Viterbi search finds the most likely payload.
  *
  * Detection: without this key's watermark the chips are fair coin flips given the data, so the
- * sum of squared normalised bit correlations is dominated by a chi-square variable; its Chernoff
- * bound is the stated false-alarm probability, and the watermark is detected when it is at most
- * FalseAlarmThreshold (default 1e-6). See swm::extractWatermark.
+ * sum of squared normalised channel-bit correlations is dominated by a chi-square variable, and
+ * the decoded checksum matches with probability 2^-16 independently of it; the stated false-alarm
+ * probability bounds both (see swm::extractWatermark), and the watermark is detected when it is
+ * at most FalseAlarmThreshold (default 1e-6).
  *
  * Output port 0 is the suspect with the point array `WatermarkResidual` (|suspect - reference|
  * on patch vertices, 0 elsewhere; the active scalars). Output port 1 is a vtkTable with one row

@@ -110,6 +110,14 @@
         </EnumerationDomain>
         <Documentation>Whose choices: this library's (the default) or the paper's as written (contiguous chips, one sequence for the three axes, plain synthesis, the band from coefficient 0). The reference records it; make the patches with the same method.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ChannelCode" command="SetChannelCode" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="Automatic"/>
+          <Entry value="0" text="Repetition"/>
+          <Entry value="1" text="Convolutional"/>
+        </EnumerationDomain>
+        <Documentation>How the payload becomes the bits the chips carry: repeated as it is, or encoded by the rate-1/2, constraint-length-7 convolutional code and decoded by soft-decision Viterbi, over the same coefficients. The code needs a chip rate of 3 or more; Automatic (the default) takes it when the band holds it, and repetition otherwise. The reference records it. Not used with the Ohbuchi2002 method.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads"
                          command="SetNumberOfThreads"
                          number_of_elements="1"
@@ -126,6 +134,7 @@
         <Property name="Strength"/>
         <Property name="TargetMRMS"/>
         <Property name="Method"/>
+        <Property name="ChannelCode"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Watermarking"/>

@@ -12,12 +12,15 @@
         reference first otherwise).
 
         For each patch the coefficient changes, suspect minus reference, are correlated with
-        the key's chips; each bit is the sign of its correlation summed over its chips, the
-        three axes and the patches (weighted by how much of each patch was sampled).
+        the key's chips over each channel bit's chips, the three axes and the patches
+        (weighted by how much of each patch was sampled), and the reference's channel code
+        decodes the message from those sums: the sign of each under repetition, a soft Viterbi
+        search under the convolutional code.
 
         Detection: without this key's watermark the summed squared normalised correlations are
-        bounded by a chi-square law, whose tail gives the stated false-alarm probability. The
-        mesh is declared watermarked when it is at most False Alarm Threshold.
+        bounded by a chi-square law, and the decoded checksum matches by chance once in 65,536
+        times; together they give the stated false-alarm probability. The mesh is declared
+        watermarked when it is at most False Alarm Threshold.
 
         Output Suspect is the suspect coloured by WatermarkResidual (the displacement from the
         reference); output Bits is one row per bit, to open in a spreadsheet view. Both carry

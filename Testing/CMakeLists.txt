@@ -18,6 +18,7 @@ set(SWM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
 add_executable(swmCoreTests
   Core/TestAlignment.cxx
   Core/TestAttacks.cxx
+  Core/TestChannelCode.cxx
   Core/TestChipSequence.cxx
   Core/TestDijkstra.cxx
   Core/TestEmbedding.cxx

@@ -50,7 +50,7 @@ struct Watermarked
 
 Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatches,
   const std::string& key, const std::string& message, int chipRate, double strength, int threads,
-  swm::Method method = swm::Method::SpectralWatermark)
+  int channelCode, swm::Method method = swm::Method::SpectralWatermark)
 {
   const auto start = Clock::now();
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
@@ -64,6 +64,7 @@ Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatch
   filter->SetKey(key.c_str());
   filter->SetMessage(message.c_str());
   filter->SetChipRate(chipRate);
+  filter->SetChannelCode(channelCode);
   filter->SetStrength(strength);
   filter->SetNumberOfThreads(threads);
   update(filter);
@@ -152,11 +153,11 @@ Model model(const std::string& name, const std::string& data)
 
 /// The strength that gives the protocol's distortion, found on the first seed's watermark
 /// scaled: MRMS 0.019% of the diagonal (the protocol's bound is 0.02%), or MSDM2 0.2.
-double calibrate(const Model& m, const std::string& protocol, int threads)
+double calibrate(const Model& m, const std::string& protocol, int threads, int channelCode)
 {
   const double probe = 0.001;
-  const Watermarked w =
-    embed(m.mesh, FromTheMesh, 0, "bench key 1", randomMessage(1), FromTheMesh, probe, threads);
+  const Watermarked w = embed(m.mesh, FromTheMesh, 0, "bench key 1", randomMessage(1), FromTheMesh,
+    probe, threads, channelCode);
   const auto distortionAt = [&](double scale, bool perceptual)
   {
     vtkSmartPointer<vtkPolyData> scaled = scaledDisplacement(m.mesh, w.mesh, scale);
@@ -253,6 +254,10 @@ AttackStep simplifyTo(vtkPolyData* mesh, double vertices)
 
 const AttackStep Similarity{ "similarity", {} };
 
+/// The paper's cases keep the paper's chip rates, of which 2 is too few for the convolutional
+/// code: under both methods they repeat each bit, as the paper does.
+constexpr int PaperChannelCode = vtkSpectralWatermarkEmbed::CHANNEL_CODE_REPETITION;
+
 /// Runs the paper's cases one after another, printing each.
 class PaperRun
 {
@@ -284,8 +289,8 @@ public:
     std::printf("the paper's horse: 5 patches of 7000, 32 bits, chip rate 10, beta 0.001 (%s)\n",
       swm::methodName(this->Method).c_str());
     vtkSmartPointer<vtkPolyData> horse = readMesh(file);
-    const Watermarked h =
-      embed(horse, 7000, 0, "horse key", "0xdeadbeef", 10, 0.001, this->Threads, this->Method);
+    const Watermarked h = embed(horse, 7000, 0, "horse key", "0xdeadbeef", 10, 0.001, this->Threads,
+      PaperChannelCode, this->Method);
     const auto attacked = [&](std::vector<AttackStep> steps, int seed)
     { return applyAttack(h.mesh, steps, seed); };
     this->run("horse simplified to 8000 vertices", h.reference,
@@ -310,8 +315,8 @@ public:
     vtkSmartPointer<vtkPolyData> full =
       readMesh((std::filesystem::path(data) / "bunny_closed_34835v.off").string());
     vtkSmartPointer<vtkPolyData> bunny = applyAttack(full, { simplifyTo(full, 13990) }, 1);
-    const Watermarked b =
-      embed(bunny, 310, 34, "bunny key", "0x5ca1ab1e", 2, 0.002, this->Threads, this->Method);
+    const Watermarked b = embed(bunny, 310, 34, "bunny key", "0x5ca1ab1e", 2, 0.002, this->Threads,
+      PaperChannelCode, this->Method);
     this->run("bunny simplified to 4990 vertices", b.reference,
       applyAttack(b.mesh, { simplifyTo(bunny, 4990) }, 1), "bunny key", "0x5ca1ab1e");
     vtkSmartPointer<vtkPolyData> cropped = applyAttack(
@@ -372,7 +377,7 @@ GridResults runGrid(const Settings& settings)
     for (const std::string protocol : { "geometric", "perceptual" })
     {
       const auto calibrationStart = Clock::now();
-      const double strength = calibrate(m, protocol, settings.threads);
+      const double strength = calibrate(m, protocol, settings.threads, settings.channelCode);
       Embedding e;
       e.model = m.name;
       e.protocol = protocol;
@@ -385,8 +390,8 @@ GridResults runGrid(const Settings& settings)
       {
         const std::string key = "bench key " + std::to_string(seed);
         const std::string message = randomMessage(seed);
-        const Watermarked w =
-          embed(m.mesh, FromTheMesh, 0, key, message, FromTheMesh, strength, settings.threads);
+        const Watermarked w = embed(m.mesh, FromTheMesh, 0, key, message, FromTheMesh, strength,
+          settings.threads, settings.channelCode);
         auto* sizes =
           vtkIdTypeArray::SafeDownCast(w.reference->GetFieldData()->GetArray("PatchSizes"));
         e.patches = sizes ? sizes->GetNumberOfValues() : 0;

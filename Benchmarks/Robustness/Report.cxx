@@ -219,7 +219,13 @@ void writeIntroduction(std::ostream& md, const Settings& settings)
      << (settings.seeds > 1 ? "s" : "") << " per model and protocol.\n";
   md << "- Embedding uses the library's defaults, as `spectral-watermark embed` does: patches and "
         "chip rate chosen from the mesh, and a 16-bit checksum after the message (so 80 bits are "
-        "embedded; BER counts the 64 of the message).\n";
+        "embedded; BER counts the 64 of the message). Channel code: "
+     << (settings.channelCode == 1 ? "the rate-1/2 convolutional code, decoded by soft Viterbi"
+            : settings.channelCode == 0
+            ? "repetition"
+            : "automatic (the rate-1/2 convolutional code, decoded by soft Viterbi, where the band "
+              "holds it, and repetition elsewhere)")
+     << ".\n";
   md << "- Extraction is informed (it has the reference) but does not know the attack: every "
         "suspect is aligned (vtkMeshAlignPowell), "
         "resampled onto the reference when its cells differ (vtkConnectivityResample), then "

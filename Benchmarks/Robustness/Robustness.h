@@ -33,6 +33,9 @@ struct Settings
   std::string commandLine;
   int seeds = 5;
   int threads = 0;
+  /// The grid's channel code (vtkSpectralWatermarkEmbed::ChannelCodes, automatic by default);
+  /// the paper's cases always repeat.
+  int channelCode = -1;
   int timingRepeats = 3;
   bool quick = false;
   ///@{

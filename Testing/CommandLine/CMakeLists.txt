@@ -14,5 +14,6 @@ set_tests_properties(bench.quick PROPERTIES LABELS "bench" TIMEOUT 900)
 # The benchmark programs run, and the methods they time agree (their times are only printed).
 add_test(NAME bench.programs
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchPrograms.py"
-    "$<TARGET_FILE:swm-bench-rays>" "$<TARGET_FILE:swm-bench-remesh>" "${SWM_DATA_DIR}")
+    "$<TARGET_FILE:swm-bench-rays>" "$<TARGET_FILE:swm-bench-remesh>"
+    "$<TARGET_FILE:swm-bench-code>" "${SWM_DATA_DIR}")
 set_tests_properties(bench.programs PROPERTIES LABELS "bench")

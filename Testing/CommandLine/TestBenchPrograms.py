@@ -1,9 +1,10 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
 # SPDX-License-Identifier: BSD-3-Clause
 """The benchmark programs run, and what they compare agrees: not their speed, which they only
-print, but that the locators find the same hits and the signed distances match.
+print, but that the locators find the same hits, the signed distances match, and the channel
+codes cross where the README says.
 
-  TestBenchPrograms.py SWM_BENCH_RAYS SWM_BENCH_REMESH DATA_DIR
+  TestBenchPrograms.py SWM_BENCH_RAYS SWM_BENCH_REMESH SWM_BENCH_CODE DATA_DIR
 """
 
 import json
@@ -23,7 +24,19 @@ def run_json(*command):
     return [json.loads(line) for line in result.stdout.splitlines() if line.startswith("{")]
 
 
-def main(rays, remesh, data):
+def check_codes(code):
+    points = {p["ebn0_db"]: p for p in run_json(code, "--trials", "400", "--json")}
+    check(len(points) == 21, f"{len(points)} points")
+    # Below its threshold the code loses more bits than repetition; above it, far fewer, and at
+    # every point it decodes more payloads without an error.
+    check(points[-1.0]["ber_convolutional"] > points[-1.0]["ber_repetition"], f"{points[-1.0]}")
+    check(points[4.0]["ber_convolutional"] * 10 < points[4.0]["ber_repetition"], f"{points[4.0]}")
+    for point in points.values():
+        check(point["payload_error_convolutional"] <= point["payload_error_repetition"], f"{point}")
+
+
+def main(rays, remesh, code, data):
+    check_codes(code)
     bunny = os.path.join(data, "bunny_libigl_3485v.off")
     runs = {r["locator"]: r for r in run_json(rays, bunny, "--rays", "2000", "--json")}
     check(set(runs) == {"swm::TriangleBVH", "vtkStaticCellLocator", "vtkCellLocator",
@@ -49,4 +62,4 @@ def main(rays, remesh, data):
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:4])
+    main(*sys.argv[1:5])

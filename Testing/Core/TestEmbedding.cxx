@@ -88,10 +88,10 @@ TEST(Embedding, OnlyPatchVerticesMoveAndTheBandCarriesTheChips)
       for (Index k = 0; k < layout.bandLength(); ++k)
       {
         const double expected =
-          layout.alpha * (message[layout.bitOfChip(k)] ? 1.0 : -1.0) * sequence[k];
+          layout.alpha * (message[layout.channelBitOfChip(k)] ? 1.0 : -1.0) * sequence[k];
         gain += coefficients[layout.bandStart + k] / expected;
         ++chipsSeen;
-        correlation[layout.bitOfChip(k)] += coefficients[layout.bandStart + k] * sequence[k];
+        correlation[layout.channelBitOfChip(k)] += coefficients[layout.bandStart + k] * sequence[k];
       }
       for (Index b = 0; b < 16; ++b)
       {

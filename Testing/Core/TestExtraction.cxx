@@ -9,7 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <random>
 
 using swm::Index;
 using swm::MeshGraph;
@@ -122,7 +125,7 @@ TEST(Extraction, TheChecksumVerifiesAnIntactMessageAndNotOneWithABitFlipped)
     {
       for (Index k = 0; k < layout.bandLength(); ++k)
       {
-        if (layout.bitOfChip(k) == flipped)
+        if (layout.channelBitOfChip(k) == flipped)
         {
           r.row(k) *= -1.0;
         }
@@ -246,8 +249,8 @@ TEST(Extraction, ThePapersMethodRoundTripsWithItsOwnChipsAndDetector)
   swm::WatermarkLayout paper = s.layout;
   paper.method = swm::Method::Ohbuchi2002;
   paper.bandStart = 0;
-  EXPECT_EQ(paper.bitOfChip(3), 0);
-  EXPECT_EQ(paper.bitOfChip(4), 1);
+  EXPECT_EQ(paper.channelBitOfChip(3), 0);
+  EXPECT_EQ(paper.channelBitOfChip(4), 1);
   EXPECT_EQ(paper.chipAxis(2), 0);
   const swm::ChipSequence chips("paper key");
   const std::vector<swm::Point3> marked =
@@ -302,4 +305,111 @@ TEST(Method, NamesRoundTripAndUnknownOnesAreErrors)
   EXPECT_EQ(swm::parseMethod("Ohbuchi2002"), swm::Method::Ohbuchi2002);
   EXPECT_EQ(swm::parseMethod("spectralwatermark"), swm::Method::SpectralWatermark);
   EXPECT_THROW(swm::parseMethod("ohbuchi"), swm::Error);
+}
+
+namespace
+{
+
+/// The scene's mesh watermarked with a 16-bit checksum under `code`, and its residual.
+struct Coded
+{
+  swm::WatermarkLayout layout;
+  swm::SpectralResidual residual;
+};
+
+Coded codedScene(swm::ChannelCode code, const swm::ChipSequence& chips)
+{
+  const Watermarked& s = scene();
+  Coded c;
+  c.layout = s.layout;
+  c.layout.checksumBits = swm::ChecksumBits;
+  c.layout.code = code;
+  const auto points =
+    swm::embedWatermark(s.mesh.points, s.graph, s.patches, s.message, chips, c.layout).points;
+  c.residual =
+    swm::measureSpectralResidual(s.mesh.points, points, s.graph, s.patches, {}, c.layout);
+  return c;
+}
+
+} // namespace
+
+TEST(Extraction, TheConvolutionalCodeRoundTripsAndCorrectsWhatRepetitionLoses)
+{
+  const Watermarked& s = scene();
+  const swm::ChipSequence chips("code key");
+  const Coded coded = codedScene(swm::ChannelCode::Convolutional, chips);
+  const Coded repeated = codedScene(swm::ChannelCode::Repetition, chips);
+  ASSERT_EQ(coded.layout.channelLength(), 2 * (24 + 16 + 6));
+  const swm::ExtractionResult intact = swm::correlateWatermark(coded.residual, chips, coded.layout);
+  EXPECT_EQ(intact.message, s.message);
+  EXPECT_TRUE(intact.detected);
+  EXPECT_TRUE(intact.verified);
+  EXPECT_LT(intact.log10FalseAlarmProbability, -100.0);
+  for (Index b = 0; b < coded.layout.payloadLength(); ++b)
+  {
+    // Intact, a coded bit reads like a repeated one: its sign is its value.
+    EXPECT_EQ(intact.correlation[b] > 0.0, static_cast<bool>(intact.bits[b])) << "bit " << b;
+    EXPECT_GT(std::abs(intact.correlation[b]), 0.3) << "bit " << b;
+    EXPECT_GT(intact.confidence[b], 0.3) << "bit " << b;
+  }
+  EXPECT_FALSE(
+    swm::correlateWatermark(coded.residual, swm::ChipSequence("another key"), coded.layout)
+      .detected);
+
+  // Negating every chip of four channel bits, spread over the codeword, loses four payload bits
+  // under repetition and none under the code.
+  const auto negated = [](const Coded& c, std::initializer_list<Index> bits)
+  {
+    swm::SpectralResidual changed = c.residual;
+    for (Eigen::MatrixXd& r : changed.coefficients)
+    {
+      for (Index k = 0; k < c.layout.bandLength(); ++k)
+      {
+        if (std::find(bits.begin(), bits.end(), c.layout.channelBitOfChip(k)) != bits.end())
+        {
+          r.row(k) *= -1.0;
+        }
+      }
+    }
+    return changed;
+  };
+  const swm::ExtractionResult codedFlipped =
+    swm::correlateWatermark(negated(coded, { 3, 30, 55, 80 }), chips, coded.layout);
+  EXPECT_EQ(codedFlipped.message, s.message);
+  EXPECT_TRUE(codedFlipped.verified);
+  const swm::ExtractionResult repeatedFlipped =
+    swm::correlateWatermark(negated(repeated, { 3, 12, 20, 33 }), chips, repeated.layout);
+  EXPECT_EQ(bitErrors(repeatedFlipped.bits, swm::withChecksum(s.message)), 4);
+  EXPECT_FALSE(repeatedFlipped.verified);
+
+  // White noise on the band's coefficients, the same draws for both codes, at the same number
+  // of coefficients. Where repetition loses about 1% of its bits, the code loses none. (At 3.5
+  // alpha, where repetition loses 2.3%, they lose as many; below that the code loses more: a
+  // rate-1/2 code gains only above its threshold, about 2 dB of energy per bit over noise.)
+  std::mt19937 random(7);
+  std::normal_distribution<double> normal(0.0, 3.0 * s.layout.alpha);
+  Index repetitionErrors = 0;
+  Index codeErrors = 0;
+  for (int draw = 0; draw < 20; ++draw)
+  {
+    swm::SpectralResidual noisyCoded = coded.residual;
+    swm::SpectralResidual noisyRepeated = repeated.residual;
+    for (size_t p = 0; p < noisyCoded.coefficients.size(); ++p)
+    {
+      for (Index i = 0; i < noisyCoded.coefficients[p].size(); ++i)
+      {
+        const double noise = normal(random);
+        noisyCoded.coefficients[p](i) += noise;
+        noisyRepeated.coefficients[p](i) += noise;
+      }
+    }
+    repetitionErrors +=
+      bitErrors(swm::correlateWatermark(noisyRepeated, chips, repeated.layout).message, s.message);
+    codeErrors +=
+      bitErrors(swm::correlateWatermark(noisyCoded, chips, coded.layout).message, s.message);
+  }
+  std::cout << "white noise, 20 draws of 24 bits: repetition " << repetitionErrors
+            << " bit errors, convolutional " << codeErrors << "\n";
+  EXPECT_GE(repetitionErrors, 3);
+  EXPECT_LE(4 * codeErrors, repetitionErrors);
 }

@@ -274,13 +274,18 @@ TEST(SpectralWatermarkExtract, BadInputsAreClearErrors)
   stripped->GetFieldData()->RemoveArray("WatermarkChipRate");
   EXPECT_NE(swmtest::extract(stripped, b.watermarked, "bunny key").errors.find("WatermarkChipRate"),
     std::string::npos);
-  // A future version; a reference of ours is version 3, with a method and a checksum.
+  // A future version; a reference of ours is version 4, with a method, a checksum and the
+  // convolutional code. The older versions' checks start from it with the code removed.
   const auto edited =
     [&](double version, const char* remove, const char* name = nullptr, int value = 0)
   {
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->DeepCopy(b.reference);
     copy->GetFieldData()->GetArray("WatermarkFormatVersion")->SetTuple1(0, version);
+    if (version < 4)
+    {
+      copy->GetFieldData()->RemoveArray("WatermarkChannelCode");
+    }
     if (remove)
     {
       copy->GetFieldData()->RemoveArray(remove);
@@ -294,8 +299,10 @@ TEST(SpectralWatermarkExtract, BadInputsAreClearErrors)
   ASSERT_EQ(
     vtkIntArray::SafeDownCast(b.reference->GetFieldData()->GetArray("WatermarkFormatVersion"))
       ->GetValue(0),
-    3);
-  EXPECT_NE(edited(4, nullptr).find("format version 4"), std::string::npos) << edited(4, nullptr);
+    4);
+  EXPECT_NE(edited(5, nullptr).find("format version 5"), std::string::npos) << edited(5, nullptr);
+  EXPECT_NE(
+    edited(4, "WatermarkChannelCode").find("no field WatermarkChannelCode"), std::string::npos);
   EXPECT_NE(
     edited(3, "WatermarkChecksumBits").find("no field WatermarkChecksumBits"), std::string::npos);
   EXPECT_NE(edited(3, "WatermarkMethod").find("no field WatermarkMethod"), std::string::npos);
@@ -333,4 +340,73 @@ TEST(SpectralWatermarkExtract, BadInputsAreClearErrors)
     std::string::npos);
   EXPECT_NE(
     swmtest::extract(b.reference, b.watermarked, "").errors.find("no Key"), std::string::npos);
+}
+
+TEST(SpectralWatermarkExtract, TheConvolutionalCodeRoundTripsAndItsReferenceSaysSo)
+{
+  vtkSmartPointer<vtkPolyData> mesh =
+    swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
+  // The whole mesh as one patch, and the chip rate chosen from it.
+  const Embedded coded = swmtest::embed(mesh, 0, "code key", BunnyMessage, 0, 0.001, 0,
+    vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK,
+    vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL);
+  ASSERT_EQ(coded.errors, "");
+  vtkFieldData* fields = coded.reference->GetFieldData();
+  EXPECT_EQ(fields->GetArray("WatermarkFormatVersion")->GetTuple1(0), 4);
+  EXPECT_EQ(fields->GetArray("WatermarkChannelCode")->GetTuple1(0),
+    vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL);
+  const Extracted found = swmtest::extract(coded.reference, coded.watermarked, "code key");
+  ASSERT_EQ(found.errors, "");
+  EXPECT_EQ(found.message, BunnyMessage);
+  EXPECT_TRUE(found.detected);
+  EXPECT_TRUE(found.verified);
+  ASSERT_EQ(found.table->GetNumberOfRows(), 64 + 16);
+  const Extracted noisy = swmtest::extract(
+    coded.reference, attack(coded.watermarked, vtkMeshAttack::NOISE, 0.002), "code key");
+  EXPECT_EQ(noisy.message, BunnyMessage);
+  EXPECT_TRUE(noisy.verified);
+  swmtest::expectNoDetection(
+    swmtest::extract(coded.reference, coded.watermarked, "not the key"), "another key");
+
+  // A damaged reference: the code's field without version 4, or version 4 with repetition.
+  const auto edited = [&](double version, double code)
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(coded.reference);
+    copy->GetFieldData()->GetArray("WatermarkFormatVersion")->SetTuple1(0, version);
+    copy->GetFieldData()->GetArray("WatermarkChannelCode")->SetTuple1(0, code);
+    return swmtest::extract(copy, coded.watermarked, "code key").errors;
+  };
+  EXPECT_NE(
+    edited(3, 1).find("records a channel code but not format version 4"), std::string::npos);
+  EXPECT_NE(edited(4, 0).find("records the channel code 0"), std::string::npos);
+  EXPECT_NE(edited(4, 5).find("records the channel code 5"), std::string::npos);
+
+  // Repetition, asked for, writes version 3 as before, which reads.
+  const Embedded repeated = swmtest::embed(mesh, 0, "code key", BunnyMessage, 0, 0.001, 0,
+    vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK,
+    vtkSpectralWatermarkEmbed::CHANNEL_CODE_REPETITION);
+  ASSERT_EQ(repeated.errors, "");
+  EXPECT_EQ(
+    repeated.reference->GetFieldData()->GetArray("WatermarkFormatVersion")->GetTuple1(0), 3);
+  EXPECT_TRUE(swmtest::extract(repeated.reference, repeated.watermarked, "code key").verified);
+  // Automatic, the default, takes the code when the band holds it and repeats when it does not.
+  const Embedded automatic = swmtest::embed(mesh, 0, "code key", BunnyMessage, 2, 0.001);
+  ASSERT_EQ(automatic.errors, "");
+  EXPECT_EQ(automatic.reference->GetFieldData()->GetArray("WatermarkChannelCode"), nullptr);
+  EXPECT_EQ(
+    swmtest::extract(automatic.reference, automatic.watermarked, "code key").message, BunnyMessage);
+
+  // The code needs 172 chips for 80 payload bits: a chip rate of 2 gives 160, and says so.
+  const Embedded tooFew = swmtest::embed(mesh, 0, "code key", BunnyMessage, 2, 0.001, 0,
+    vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK,
+    vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL);
+  EXPECT_NE(tooFew.errors.find("needs chip rate 3 or more"), std::string::npos) << tooFew.errors;
+  // The paper's method repeats, whatever ChannelCode says.
+  const Embedded paper = swmtest::embed(mesh, 0, "code key", "0xdeadbeef", 10, 0.001, 0,
+    vtkSpectralWatermarkAlgorithm::METHOD_OHBUCHI2002,
+    vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL);
+  ASSERT_EQ(paper.errors, "");
+  EXPECT_EQ(paper.reference->GetFieldData()->GetArray("WatermarkChannelCode"), nullptr);
+  EXPECT_EQ(swmtest::extract(paper.reference, paper.watermarked, "code key").message, "0xdeadbeef");
 }

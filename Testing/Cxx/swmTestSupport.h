@@ -127,10 +127,11 @@ struct Embedded
   double seconds = 0.0;
 };
 
-/// Patches and embeds; `method` (a vtkSpectralWatermarkAlgorithm::Methods) goes to both filters.
+/// Patches and embeds; `method` (a vtkSpectralWatermarkAlgorithm::Methods) goes to both filters,
+/// and `channelCode`, when not -1, to the embedding.
 inline Embedded embed(vtkPolyData* mesh, vtkIdType patchSize, const char* key, const char* message,
   int chipRate, double strength, int threads = 0,
-  int method = vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK)
+  int method = vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK, int channelCode = -1)
 {
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
   patches->SetInputData(mesh);
@@ -145,6 +146,10 @@ inline Embedded embed(vtkPolyData* mesh, vtkIdType patchSize, const char* key, c
   filter->SetStrength(strength);
   filter->SetNumberOfThreads(threads);
   filter->SetMethod(method);
+  if (channelCode >= 0)
+  {
+    filter->SetChannelCode(channelCode);
+  }
   MessageCatcher catcher(filter);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();

@@ -86,7 +86,8 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
     throw Error("the checksum has " + std::to_string(ChecksumBits) + " bits or none");
   }
   checkCapacity(layout, patches);
-  const Bits payload = layout.checksumBits > 0 ? withChecksum(message) : message;
+  const Bits channel =
+    encodeChannel(layout.code, layout.checksumBits > 0 ? withChecksum(message) : message);
   checkPatchesConnected(graph, patches);
 
   EmbeddingResult result;
@@ -112,7 +113,7 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
         Eigen::VectorXd coefficients(length);
         for (Index k = 0; k < length; ++k)
         {
-          const double bit = payload[layout.bitOfChip(k)] ? 1.0 : -1.0;
+          const double bit = channel[layout.channelBitOfChip(k)] ? 1.0 : -1.0;
           coefficients[k] = layout.alpha * bit * sequence[k];
         }
         displacement.col(axis) = w.asDiagonal() * (band * coefficients);

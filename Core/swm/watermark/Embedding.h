@@ -40,10 +40,11 @@ struct EmbeddingResult
  * chip k of the band (see WatermarkLayout), the spectral coefficient j = bandStart + k of the
  * patch's coordinates along a changes by
  *
- *   alpha * b(layout.bitOfChip(k)) * p_k,   b = +1 for a 1 bit and -1 for a 0 bit,
+ *   alpha * b(layout.channelBitOfChip(k)) * p_k,   b = +1 for a 1 bit and -1 for a 0 bit,
  *
- * where p_k is chip k of ChipSequence::chips(p, layout.chipAxis(a), ...). Every patch carries
- * the whole message, and no vertex outside a patch moves.
+ * where b is a channel bit, the payload under the layout's code (encodeChannel()), and p_k is
+ * chip k of ChipSequence::chips(p, layout.chipAxis(a), ...). Every patch carries the whole
+ * message, and no vertex outside a patch moves.
  *
  * Synthesis is windowed (under Method::SpectralWatermark; Method::Ohbuchi2002 adds the plain
  * combination, eq. 7). Adding the plain eigenvector combination E delta would move a patch's

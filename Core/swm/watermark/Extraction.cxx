@@ -135,65 +135,112 @@ SpectralResidual measureSpectralResidual(const std::vector<Point3>& reference,
 namespace
 {
 
-/// Each patch's weight: its coverage, times the share of its band's energy an intact watermark
+/// A patch's weight: its coverage, times the share of its band's energy an intact watermark
 /// would explain (alpha^2 per term), so that a patch drowned by its attack, or by a crop's
 /// crosstalk, counts for less. Both depend on the data alone, never on the chips. The paper sums
 /// its patches alike (eq. 10): its method keeps the coverage alone.
-std::vector<double> patchWeights(const std::vector<double>& coverage,
-  const std::vector<std::vector<double>>& energy, const WatermarkLayout& layout)
+double patchWeight(const Eigen::MatrixXd& r, double coverage, const WatermarkLayout& layout)
 {
-  const Index terms = (layout.method == Method::Ohbuchi2002 ? 1 : 3) * layout.bandLength();
-  std::vector<double> weight(coverage.size(), 0.0);
-  for (size_t p = 0; p < coverage.size(); ++p)
-  {
-    double total = 0.0;
-    for (const double e : energy[p])
-    {
-      total += e;
-    }
-    const double meanSquare = total / static_cast<double>(terms);
-    const double explained = meanSquare > 0.0 && layout.method != Method::Ohbuchi2002
-      ? std::min(1.0, layout.alpha * layout.alpha / meanSquare)
-      : 1.0;
-    weight[p] = coverage[p] * explained;
-  }
-  return weight;
+  const double meanSquare = r.squaredNorm() / static_cast<double>(r.size());
+  return meanSquare > 0.0 && layout.method != Method::Ohbuchi2002
+    ? coverage * std::min(1.0, layout.alpha * layout.alpha / meanSquare)
+    : coverage;
 }
 
 } // namespace
 
-ExtractionResult correlateWatermark(const SpectralResidual& residual, const ChipSequence& chips,
-  const WatermarkLayout& layout, double falseAlarmThreshold)
+namespace
 {
-  if (!(layout.alpha > 0.0) || layout.messageLength <= 0 ||
-    (layout.checksumBits != 0 && layout.checksumBits != ChecksumBits))
+
+/// Per channel bit: the weighted correlation sum Q, its z-score and its normalised values.
+struct ChannelReading
+{
+  std::vector<double> sum;
+  std::vector<double> zScore;
+  std::vector<double> correlation;
+  std::vector<double> confidence;
+  double statistic = 0.0;
+};
+
+/// Per patch and channel bit: the weighted correlation, the weighted sum of squares behind its
+/// variance, and what an intact watermark would give.
+struct ChannelSums
+{
+  std::vector<std::vector<double>> q;
+  std::vector<std::vector<double>> energy;
+  std::vector<std::vector<double>> intact;
+};
+
+ChannelReading readChannel(
+  const ChannelSums& sums, const std::vector<double>& coverage, const WatermarkLayout& layout)
+{
+  const Index length = layout.channelLength();
+  Index contributing = 0;
+  for (const double c : coverage)
   {
-    throw Error("the watermark layout is invalid");
+    contributing += c > 0.0 ? 1 : 0;
   }
-  const Index m = layout.payloadLength();
+  // A channel bit has chipsOfChannelBit() chips on each of 3 axes in each contributing patch (one
+  // term for the three axes under the paper's method).
+  const double axisTerms = layout.method == Method::Ohbuchi2002 ? 1.0 : 3.0;
+  ChannelReading reading;
+  reading.sum.assign(length, 0.0);
+  reading.zScore.assign(length, 0.0);
+  reading.correlation.assign(length, 0.0);
+  reading.confidence.assign(length, 0.0);
+  for (Index b = 0; b < length; ++b)
+  {
+    double variance = 0.0;
+    double intact = 0.0;
+    for (size_t p = 0; p < coverage.size(); ++p)
+    {
+      reading.sum[b] += sums.q[p][b];
+      variance += sums.energy[p][b];
+      intact += sums.intact[p][b];
+    }
+    reading.correlation[b] = intact > 0.0 ? reading.sum[b] / intact : 0.0;
+    if (variance > 0.0)
+    {
+      const double chipCount = static_cast<double>(layout.chipsOfChannelBit(b));
+      reading.zScore[b] = reading.sum[b] / std::sqrt(variance);
+      reading.confidence[b] = std::abs(reading.zScore[b]) /
+        std::sqrt(axisTerms * chipCount * static_cast<double>(contributing));
+    }
+    reading.statistic += reading.zScore[b] * reading.zScore[b];
+  }
+  return reading;
+}
+
+/// Correlates each patch's coefficient changes with its chips (see extractWatermark()).
+ChannelSums channelSums(
+  const SpectralResidual& residual, const ChipSequence& chips, const WatermarkLayout& layout)
+{
+  const Index channelBits = layout.channelLength();
   const Index length = layout.bandLength();
   const Index patchCount = static_cast<Index>(residual.coverage.size());
-  const std::vector<double>& coverage = residual.coverage;
-  // Per patch: the bit correlations q and the sums of squares behind their variance.
-  std::vector<std::vector<double>> q(patchCount, std::vector<double>(m, 0.0));
-  std::vector<std::vector<double>> energy(patchCount, std::vector<double>(m, 0.0));
+  ChannelSums sums;
+  sums.q.assign(patchCount, std::vector<double>(channelBits, 0.0));
+  sums.energy = sums.q;
+  sums.intact = sums.q;
   for (Index p = 0; p < patchCount; ++p)
   {
-    if (coverage[p] <= 0.0)
+    if (residual.coverage[p] <= 0.0)
     {
       continue;
     }
     const Eigen::MatrixXd& r = residual.coefficients[p];
+    const double weight = patchWeight(r, residual.coverage[p], layout);
     if (layout.method == Method::Ohbuchi2002)
     {
       // One chip for the three axes (eq. 5): its term is the sum of the axes' changes.
       const std::vector<std::int8_t> sequence = chips.chips(p, layout.chipAxis(0), length);
       for (Index k = 0; k < length; ++k)
       {
-        const Index b = layout.bitOfChip(k);
-        const double term = r(k, 0) + r(k, 1) + r(k, 2);
-        q[p][b] += term * sequence[k];
-        energy[p][b] += term * term;
+        const Index b = layout.channelBitOfChip(k);
+        const double term = weight * (r(k, 0) + r(k, 1) + r(k, 2));
+        sums.q[p][b] += term * sequence[k];
+        sums.energy[p][b] += term * term;
+        sums.intact[p][b] += 3.0 * layout.alpha * weight;
       }
       continue;
     }
@@ -202,67 +249,100 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
       const std::vector<std::int8_t> sequence = chips.chips(p, axis, length);
       for (Index k = 0; k < length; ++k)
       {
-        const Index b = layout.bitOfChip(k);
-        q[p][b] += r(k, axis) * sequence[k];
-        energy[p][b] += r(k, axis) * r(k, axis);
+        const Index b = layout.channelBitOfChip(k);
+        const double term = weight * r(k, axis);
+        sums.q[p][b] += term * sequence[k];
+        sums.energy[p][b] += term * term;
+        sums.intact[p][b] += layout.alpha * weight;
       }
     }
   }
+  return sums;
+}
 
-  ExtractionResult result;
-  result.bits.assign(m, false);
+/// The per-bit values of the payload: the channel's own under repetition. Under the
+/// convolutional code, bit i's are those of the two channel bits the encoder emits at its step,
+/// each signed by its agreement with the decoded codeword, and signed by the bit's value as a
+/// repeated bit's are: an intact bit reads like a repeated one, and a step where the channel
+/// disagrees with the decoded message reads with the opposite sign.
+void readPayloadBits(const ChannelReading& channel, const Bits& codeword, ExtractionResult& result,
+  const WatermarkLayout& layout)
+{
+  const Index m = layout.payloadLength();
   result.correlation.assign(m, 0.0);
   result.confidence.assign(m, 0.0);
   result.zScore.assign(m, 0.0);
-  result.patchCoverage = coverage;
+  if (layout.code == ChannelCode::Repetition)
+  {
+    result.correlation = channel.correlation;
+    result.confidence = channel.confidence;
+    result.zScore = channel.zScore;
+    return;
+  }
+  for (Index i = 0; i < m; ++i)
+  {
+    const double value = result.bits[i] ? 1.0 : -1.0;
+    for (const Index j : { 2 * i, 2 * i + 1 })
+    {
+      const double agreement = codeword[j] ? 1.0 : -1.0;
+      result.correlation[i] += 0.5 * value * agreement * channel.correlation[j];
+      result.zScore[i] += value * agreement * channel.zScore[j] / std::sqrt(2.0);
+      result.confidence[i] += 0.5 * channel.confidence[j];
+    }
+  }
+}
+
+} // namespace
+
+ExtractionResult correlateWatermark(const SpectralResidual& residual, const ChipSequence& chips,
+  const WatermarkLayout& layout, double falseAlarmThreshold)
+{
+  if (!(layout.alpha > 0.0) || layout.messageLength <= 0 ||
+    (layout.checksumBits != 0 && layout.checksumBits != ChecksumBits) ||
+    layout.bandLength() < layout.channelLength())
+  {
+    throw Error("the watermark layout is invalid");
+  }
+  const Index m = layout.payloadLength();
+  const Index channelBits = layout.channelLength();
+  const Index patchCount = static_cast<Index>(residual.coverage.size());
+  const ChannelSums sums = channelSums(residual, chips, layout);
+  const ChannelReading channel = readChannel(sums, residual.coverage, layout);
+  ExtractionResult result;
+  // Q_b is proportional to the log-likelihood ratio of channel bit b when the noise is alike
+  // over the band: its mean and its variance both grow with its chips.
+  result.bits = decodeChannel(layout.code, channel.sum, m);
+  const Bits codeword = encodeChannel(layout.code, result.bits);
+  readPayloadBits(channel, codeword, result, layout);
+  result.patchCoverage = residual.coverage;
   result.patchCorrelation.assign(patchCount, 0.0);
-  const std::vector<double> weight = patchWeights(coverage, energy, layout);
-  double weightSum = 0.0;
-  Index contributing = 0;
-  for (Index p = 0; p < patchCount; ++p)
-  {
-    weightSum += weight[p];
-    contributing += coverage[p] > 0.0 ? 1 : 0;
-  }
-  // Every bit has chipRate chips on each of 3 axes in each contributing patch (one term for the
-  // three axes under the paper's method).
-  const Index axisTerms = layout.method == Method::Ohbuchi2002 ? 1 : 3;
-  const double terms = static_cast<double>(axisTerms * layout.chipRate * contributing);
-  const double intact = layout.alpha * 3.0 * static_cast<double>(layout.chipRate) * weightSum;
-  for (Index b = 0; b < m; ++b)
-  {
-    double sum = 0.0;
-    double variance = 0.0;
-    for (Index p = 0; p < patchCount; ++p)
-    {
-      sum += weight[p] * q[p][b];
-      variance += weight[p] * weight[p] * energy[p][b];
-    }
-    result.bits[b] = sum > 0.0;
-    result.correlation[b] = intact > 0.0 ? sum / intact : 0.0;
-    if (variance > 0.0)
-    {
-      result.zScore[b] = sum / std::sqrt(variance);
-      result.confidence[b] = std::abs(result.zScore[b]) / std::sqrt(terms);
-    }
-    result.statistic += result.zScore[b] * result.zScore[b];
-  }
   for (Index p = 0; p < patchCount; ++p)
   {
     double agreement = 0.0;
-    for (Index b = 0; b < m; ++b)
+    double intact = 0.0;
+    for (Index b = 0; b < channelBits; ++b)
     {
-      agreement += (result.bits[b] ? 1.0 : -1.0) * q[p][b];
+      agreement += (codeword[b] ? 1.0 : -1.0) * sums.q[p][b];
+      intact += sums.intact[p][b];
     }
-    result.patchCorrelation[p] =
-      agreement / (layout.alpha * 3.0 * static_cast<double>(layout.chipRate * m));
+    result.patchCorrelation[p] = intact > 0.0 ? agreement / intact : 0.0;
   }
-  result.score = result.statistic / static_cast<double>(m);
-  result.log10FalseAlarmProbability = log10ChiSquareTailBound(result.statistic, m);
+  result.statistic = channel.statistic;
+  result.score = result.statistic / static_cast<double>(channelBits);
+  const double log10Energy = log10ChiSquareTailBound(result.statistic, channelBits);
+  const bool checksumOk = layout.checksumBits > 0 && checksumMatches(result.bits);
+  // With a checksum, detection is the union of two tests at half the threshold each: the energy
+  // alone, and the energy with a matching checksum, which a mesh without the watermark gives
+  // with probability 2^-checksumBits at any energy (see extractWatermark()).
+  result.log10FalseAlarmProbability = layout.checksumBits == 0 ? log10Energy
+    : checksumOk
+    ? std::min(
+        0.0, log10Energy + (1.0 - static_cast<double>(layout.checksumBits)) * std::log10(2.0))
+    : std::min(0.0, log10Energy + std::log10(2.0));
   result.falseAlarmProbability = std::pow(10.0, result.log10FalseAlarmProbability);
   result.detected = result.log10FalseAlarmProbability <= std::log10(falseAlarmThreshold);
   result.message.assign(result.bits.begin(), result.bits.begin() + layout.messageLength);
-  result.verified = result.detected && layout.checksumBits > 0 && checksumMatches(result.bits);
+  result.verified = result.detected && checksumOk;
   return result;
 }
 

@@ -19,7 +19,10 @@ namespace swm
 struct ExtractionResult
 {
   /// The decoded payload, the message and its checksum (WatermarkLayout::payloadLength() bits):
-  /// bit b is the sign of its summed correlation. The per-bit vectors below follow it.
+  /// under repetition bit b is the sign of its summed correlation. The per-bit vectors below
+  /// follow it; under the convolutional code each bit's values are those of the two channel bits
+  /// the encoder emits at its step, signed by their agreement with the decoded codeword and by
+  /// the bit's value, so that an intact coded bit reads like a repeated one.
   Bits bits;
   /// The message: the payload's first WatermarkLayout::messageLength bits.
   Bits message;
@@ -31,21 +34,25 @@ struct ExtractionResult
   std::vector<double> confidence;
   /// Per bit: the summed correlation over its standard deviation under the null hypothesis.
   std::vector<double> zScore;
-  /// The detection statistic T = sum of zScore^2.
+  /// The detection statistic T: the sum of the channel bits' squared z-scores (the payload bits'
+  /// under repetition).
   double statistic = 0.0;
-  /// T over the number of bits: 1 on average without a watermark.
+  /// T over the number of channel bits: 1 on average without a watermark.
   double score = 0.0;
   ///@{
-  /// An upper bound on the probability that a mesh without this key's watermark scores T or
-  /// more; its base-10 logarithm is kept as well, since it underflows for strong watermarks.
+  /// An upper bound on the probability that a mesh without this key's watermark is detected at
+  /// this result's level: from T and, with a checksum, whether it matches (see
+  /// extractWatermark()); its base-10 logarithm is kept as well, since it underflows for strong
+  /// watermarks.
   double falseAlarmProbability = 1.0;
   double log10FalseAlarmProbability = 0.0;
   ///@}
   /// Whether the false-alarm bound is at most the threshold asked for.
   bool detected = false;
   /// Whether the watermark is detected and the decoded checksum matches the decoded message, so
-  /// the message can be trusted bit for bit. Always false without a checksum. A detection that
-  /// is not verified is still evidence of the key's watermark; its message may hold errors.
+  /// the message can be trusted bit for bit (a wrong payload passes with probability 2^-16). Always
+  /// false without a checksum. A detection that is not verified is still evidence of the key's
+  /// watermark; its message may hold errors.
   bool verified = false;
   ///@{
   /// Per patch: its agreement with the decoded message (about 0.9 intact, 0 for noise), and
@@ -113,24 +120,38 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
  *
  * For patch p, axis a and chip k, r = e_(bandStart+k) . (suspect - reference) is the change
  * of the spectral coefficient (e from the reference's spectrum, the same as at embedding). Each
- * bit b sums q_pb = sum over its chips and the three axes of r p_k (the paper's eq. 10), and the
- * patches add up as Q_b = sum_p w_p q_pb. The weight w_p is the patch's coverage (the mean of
- * `sampled` over its vertices, 1 for all when `sampled` is empty) times min(1, alpha^2 / the
- * mean square of the patch's r): the share of its band's energy an intact watermark would
- * explain, so that a patch drowned by its attack, or by the crosstalk of a crop through it,
- * counts for less (under Method::Ohbuchi2002 the coverage alone, the paper summing its patches
- * alike). A patch with no sampled vertex counts for nothing. Bit b is 1 when Q_b > 0.
+ * channel bit b (WatermarkLayout::channelBitOfChip()) sums q_pb = sum over its chips and the
+ * three axes of r p_k (the paper's eq. 10), and the patches add up as Q_b = sum_p w_p q_pb. The
+ * weight w_p is the patch's coverage (the mean of `sampled` over its vertices, 1 for all when
+ * `sampled` is empty) times min(1, alpha^2 / the mean square of the patch's r): the share of its
+ * band's energy an intact watermark would explain, so that a patch drowned by its attack, or by
+ * the crosstalk of a crop through it, counts for less (under Method::Ohbuchi2002 the coverage
+ * alone, the paper summing its patches alike). A patch with no sampled vertex counts for
+ * nothing. The payload is decodeChannel() of the Q_b: under repetition bit b is 1 when Q_b > 0,
+ * and under the convolutional code the Q_b are the soft values of a Viterbi search (Q_b is
+ * proportional to the log-likelihood ratio when the noise is alike over the band, its mean and
+ * its variance both growing with its chips).
  *
  * Detection. Without this key's watermark (no watermark, or another key's), the chips are
- * independent fair +-1 signs given the data (the weights depend on the data alone), so Q_b has mean
- * 0 and variance exactly V_b = sum_p w_p^2 sum s^2 over its chips, where s is the chip's term: r
- * for a chip of one axis, and the sum of the three axes' r under Method::Ohbuchi2002, whose axes
- * share each chip, and z_b = Q_b / sqrt(V_b) is sub-Gaussian with variance proxy 1 (Hoeffding). The
- * bits use disjoint chips, so T = sum_b z_b^2 is dominated by a chi-square variable with m =
- * payloadLength() degrees of freedom, and the Chernoff bound P(T >= t) <= (t/m)^(m/2) exp(-(t -
- * m)/2) for t > m is an honest false-alarm probability: it needs no model of the attack, since the
- * noise level is measured from the data. The watermark is detected when that bound is at most
- * `falseAlarmThreshold`.
+ * independent fair +-1 signs given the data (the weights depend on the data alone), so Q_b has
+ * mean 0 and variance exactly V_b = sum_p w_p^2 sum s^2 over its chips, where s is the chip's
+ * term: r for a chip of one axis, and the sum of the three axes' r under Method::Ohbuchi2002,
+ * whose axes share each chip, and z_b = Q_b / sqrt(V_b) is sub-Gaussian with variance proxy 1
+ * (Hoeffding). The channel bits use disjoint chips, so T = sum_b z_b^2 is dominated by a
+ * chi-square variable with m = channelLength() degrees of freedom, and the Chernoff bound
+ * P(T >= t) <= (t/m)^(m/2) exp(-(t - m)/2) for t > m is an honest false-alarm probability p_T:
+ * it needs no model of the attack, since the noise level is measured from the data.
+ *
+ * With a checksum, the checksum is evidence too. Flipping the chips of channel bit b flips the
+ * sign of Q_b and nothing else, so under the null the signs of the Q_b are fair coins
+ * independent of their sizes, and so of T; both decoders commute with flipping the signs of a
+ * codeword, so the decoded payload is uniform and its checksum matches with probability
+ * 2^-checksumBits, whatever T is. Detection is then the union of two tests at half the threshold
+ * each: p_T alone, and p_T with a matching checksum, whose probability under the null is at
+ * most p_T 2^-checksumBits. The false-alarm probability reported is the smallest threshold at
+ * which the union detects: p_T 2^(1 - checksumBits) when the checksum matches and 2 p_T when it
+ * does not (p_T itself without a checksum). The watermark is detected when it is at most
+ * `falseAlarmThreshold`, and verified when it is detected and the checksum matches.
  */
 ExtractionResult extractWatermark(const std::vector<Point3>& reference,
   const std::vector<Point3>& suspect, const MeshGraph& graph,

@@ -5,7 +5,10 @@
 #include "swm/mesh/Geometry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numeric>
+#include <tuple>
 
 namespace swm
 {
@@ -76,6 +79,78 @@ void checkPatchesConnected(const MeshGraph& graph, const std::vector<std::vector
   }
 }
 
+namespace
+{
+
+/// The interleaver's step: the number coprime to `length` nearest length / golden ratio, so
+/// that channel bits next to each other in the code, which one stretch of bad coefficients must
+/// not take together, lie far apart in the band, and no two coincide.
+Index interleaverStep(Index length)
+{
+  const Index target =
+    static_cast<Index>(std::lround(0.6180339887498949 * static_cast<double>(length)));
+  for (Index offset = 0; offset < length; ++offset)
+  {
+    for (const Index step : { target - offset, target + offset })
+    {
+      if (step >= 1 && step < length && std::gcd(step, length) == 1)
+      {
+        return step;
+      }
+    }
+  }
+  return 1;
+}
+
+/// x with (a x) mod m = 1, for a coprime to m.
+Index modularInverse(Index a, Index m)
+{
+  Index previous = 0;
+  Index current = 1;
+  Index r0 = m;
+  Index r1 = a % m;
+  while (r1 != 0)
+  {
+    const Index quotient = r0 / r1;
+    std::tie(previous, current) = std::make_tuple(current, previous - quotient * current);
+    std::tie(r0, r1) = std::make_tuple(r1, r0 - quotient * r1);
+  }
+  return ((previous % m) + m) % m;
+}
+
+/// Where channel bit `bit` sits in each round of channelLength() chips.
+Index channelBitPosition(const WatermarkLayout& layout, Index bit)
+{
+  const Index length = layout.channelLength();
+  return layout.code == ChannelCode::Convolutional ? (bit * interleaverStep(length)) % length : bit;
+}
+
+} // namespace
+
+Index WatermarkLayout::channelBitOfChip(Index chip) const
+{
+  if (this->method == Method::Ohbuchi2002)
+  {
+    return chip / this->chipRate;
+  }
+  const Index length = this->channelLength();
+  const Index position = chip % length;
+  return this->code == ChannelCode::Convolutional
+    ? (position * modularInverse(interleaverStep(length), length)) % length
+    : position;
+}
+
+Index WatermarkLayout::chipsOfChannelBit(Index bit) const
+{
+  if (this->method == Method::Ohbuchi2002)
+  {
+    return this->chipRate;
+  }
+  const Index length = this->channelLength();
+  return this->bandLength() / length +
+    (channelBitPosition(*this, bit) < this->bandLength() % length ? 1 : 0);
+}
+
 void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<Index>>& patches)
 {
   if (layout.messageLength <= 0)
@@ -86,12 +161,27 @@ void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<
   {
     throw Error("the chip rate must be at least 1");
   }
+  if (layout.method == Method::Ohbuchi2002 && layout.code != ChannelCode::Repetition)
+  {
+    throw Error("the paper's method repeats each bit: it has no other code");
+  }
   const Index firstAllowed = layout.method == Method::Ohbuchi2002 ? 0 : 1;
   if (layout.bandStart < firstAllowed)
   {
     throw Error(firstAllowed == 1
         ? "the band must start at coefficient 1 or later: coefficient 0 only translates"
         : "the band cannot start before coefficient 0");
+  }
+  if (layout.bandLength() < layout.channelLength())
+  {
+    const Index rate =
+      (layout.channelLength() + layout.payloadLength() - 1) / layout.payloadLength();
+    throw Error("the " + channelCodeName(layout.code) + " code makes " +
+      std::to_string(layout.channelLength()) + " channel bits of the " +
+      std::to_string(layout.payloadLength()) + "-bit payload, more than the " +
+      std::to_string(layout.bandLength()) + " chips of chip rate " +
+      std::to_string(layout.chipRate) + "; it needs chip rate " + std::to_string(rate) +
+      " or more");
   }
   if (patches.empty())
   {

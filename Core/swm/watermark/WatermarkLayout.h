@@ -5,6 +5,7 @@
 
 #include "swm/Method.h"
 #include "swm/mesh/MeshGraph.h"
+#include "swm/watermark/ChannelCode.h"
 
 #include <string>
 #include <vector>
@@ -16,13 +17,15 @@ namespace swm
  * Where the message sits in each patch's spectrum: everything extraction needs to know, and
  * the reference keeps, besides the key.
  *
- * The payload is the message followed by checksumBits bits of its checksum (see withChecksum()).
- * Chip k (0 <= k < payloadLength() * chipRate) of every patch and axis modulates spectral
- * coefficient bandStart + k. Under Method::SpectralWatermark it carries payload bit k mod
- * payloadLength(): the chips of a bit are interleaved across the band, so every bit gets low and
- * high frequencies alike, and coefficient 0, the constant eigenvector, which only translates a
- * patch, is never used. Under Method::Ohbuchi2002 it carries bit k div chipRate, as the paper's
- * eq. 4 has it, and the band may start at coefficient 0.
+ * The payload is the message followed by checksumBits bits of its checksum (see withChecksum()),
+ * and the channel bits are the payload under the layout's code (see encodeChannel()). Chip k
+ * (0 <= k < payloadLength() * chipRate) of every patch and axis modulates spectral coefficient
+ * bandStart + k and carries channel bit channelBitOfChip(k). Under Method::SpectralWatermark the
+ * channel bits are interleaved across the band, so every channel bit gets low and high
+ * frequencies alike and neighbours in the code lie far apart in frequency, and coefficient 0,
+ * the constant eigenvector, which only translates a patch, is never used. Under
+ * Method::Ohbuchi2002 chip k carries bit k div chipRate, as the paper's eq. 4 has it, the code
+ * is repetition, and the band may start at coefficient 0.
  */
 struct WatermarkLayout
 {
@@ -39,19 +42,25 @@ struct WatermarkLayout
   double alpha = 0.0;
   /// Whose choices: chip order, chips per axis, synthesis window, shape-response removal.
   Method method = Method::SpectralWatermark;
+  /// How the payload becomes channel bits; always repetition under Method::Ohbuchi2002.
+  ChannelCode code = ChannelCode::Repetition;
 
   /// The bits embedded, m: the message and its checksum.
   Index payloadLength() const { return this->messageLength + this->checksumBits; }
-  /// Chips per patch and axis: payloadLength() * chipRate.
+  /// Chips per patch and axis: payloadLength() * chipRate, whatever the code, so that the codes
+  /// are compared at the same number of coefficients.
   Index bandLength() const { return this->payloadLength() * this->chipRate; }
   /// Eigenpairs each patch must provide: the constant one, any skipped, and the band.
   Index coefficientCount() const { return this->bandStart + this->bandLength(); }
-  /// The bit that chip `chip` carries: interleaved, or contiguous for the paper (eq. 4).
-  Index bitOfChip(Index chip) const
-  {
-    return this->method == Method::Ohbuchi2002 ? chip / this->chipRate
-                                               : chip % this->payloadLength();
-  }
+  /// The channel bits the chips carry: the payload's, under the code.
+  Index channelLength() const { return swm::channelLength(this->code, this->payloadLength()); }
+  /// The channel bit that chip `chip` carries: contiguous for the paper (eq. 4), else chip mod
+  /// channelLength() under repetition, and a golden-ratio interleaving of that under the
+  /// convolutional code (see WatermarkLayout).
+  Index channelBitOfChip(Index chip) const;
+  /// The chips that carry channel bit `bit`, per patch and axis: bandLength() / channelLength(),
+  /// or one more for the bits the band's last partial round reaches.
+  Index chipsOfChannelBit(Index bit) const;
   /// The chip sequence that axis `axis` uses: its own, or the x one for all three (eq. 5).
   int chipAxis(int axis) const { return this->method == Method::Ohbuchi2002 ? 0 : axis; }
   /// Whether synthesis fades the displacement in over a patch's border (see embedWatermark()).
@@ -68,9 +77,10 @@ void checkPatchesConnected(const MeshGraph& graph, const std::vector<std::vector
 
 /**
  * Throws swm::Error, with the largest message (and chip rate) that would fit, when some patch
- * has too few vertices for the layout's band, or when the band starts at coefficient 0 under
- * Method::SpectralWatermark: a patch of n vertices has n eigenpairs, of which
- * coefficientCount() are needed and one more is kept in reserve.
+ * has too few vertices for the layout's band, when the band starts at coefficient 0 under
+ * Method::SpectralWatermark, when the band has fewer chips than the code has channel bits, or
+ * when Method::Ohbuchi2002 is asked for another code than repetition: a patch of n vertices has n
+ * eigenpairs, of which coefficientCount() are needed and one more is kept in reserve.
  */
 void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<Index>>& patches);
 

@@ -98,8 +98,13 @@ def _method(name, from_reference=False):
     return _METHODS[str(name).lower()]
 
 
+# The embed filter's ChannelCode values by name (see swm::ChannelCode).
+_CODES = {"repetition": 0, "convolutional": 1}
+
+
 def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength=0.001,
-          band_start=1, threads=0, method="spectralwatermark", seeds=None, target_mrms=None):
+          band_start=1, threads=0, method="spectralwatermark", seeds=None, target_mrms=None,
+          code=None):
     """Watermark `mesh`; returns (watermarked, reference). Keep the reference and the key.
 
     target_mrms, a fraction of the bounding-box diagonal (0.00019 is the benchmark's geometric
@@ -109,7 +114,13 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
 
     method="ohbuchi2002" follows the paper as written (see the README's "The paper's method");
     with `seeds`, two vertex ids, both are then the first two patch centres.
+
+    code, "repetition" or "convolutional", is how the payload becomes the bits the chips carry;
+    None keeps the filter's default. The reference records it.
     """
+    if code is not None and str(code).lower() not in _CODES:
+        raise SpectralWatermarkError(
+            "unknown code %r: the codes are %s" % (code, ", ".join(sorted(_CODES))))
     patches = vtkWatermarkPatchFilter()
     patches.SetInputData(_polydata(mesh))
     patches.SetPatchSize(patch_size)
@@ -127,6 +138,8 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
         filt.SetTargetMRMS(target_mrms)
     filt.SetBandStart(band_start)
     filt.SetMethod(_method(method))
+    if code is not None:
+        filt.SetChannelCode(_CODES[str(code).lower()])
     filt.SetNumberOfThreads(threads)
     _run(filt)
     return filt.GetOutput(0), filt.GetOutput(1)
