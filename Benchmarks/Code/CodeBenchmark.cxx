@@ -106,8 +106,8 @@ int main(int argc, char** argv)
     std::printf("%d message bits and a %d-bit checksum, chip rate %d (%lld chips), %d payloads "
                 "per point\n",
       bits, swm::ChecksumBits, chipRate, static_cast<long long>(layout.bandLength()), trials);
-    std::printf("%8s %14s %14s %14s %14s\n", "Eb/N0 dB", "BER repeat", "BER conv",
-      "wrong repeat", "wrong conv");
+    std::printf("%8s %14s %14s %14s %14s\n", "Eb/N0 dB", "BER repeat", "BER conv", "wrong repeat",
+      "wrong conv");
   }
   for (int tenths = -20; tenths <= 80; tenths += 5)
   {

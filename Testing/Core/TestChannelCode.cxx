@@ -74,7 +74,8 @@ bool decodesThrough(const swm::Bits& payload, swm::Index at, size_t flipped, siz
 
 TEST(ChannelCode, NamesRoundTrip)
 {
-  for (const swm::ChannelCode code : { swm::ChannelCode::Repetition, swm::ChannelCode::Convolutional })
+  for (const swm::ChannelCode code :
+    { swm::ChannelCode::Repetition, swm::ChannelCode::Convolutional })
   {
     EXPECT_EQ(swm::parseChannelCode(swm::channelCodeName(code)), code);
   }
@@ -106,8 +107,8 @@ TEST(ChannelCode, TheConvolutionalCodeHasFreeDistanceTen)
   // ones included: the tail ends every codeword in the same state).
   for (const swm::Index at : { 0, 1, 40, 78, 79 })
   {
-    EXPECT_EQ(static_cast<swm::Index>(differingBits(payload, at).size()),
-      swm::ConvolutionalFreeDistance)
+    EXPECT_EQ(
+      static_cast<swm::Index>(differingBits(payload, at).size()), swm::ConvolutionalFreeDistance)
       << "bit " << at;
   }
 }
@@ -165,10 +166,10 @@ TEST(ChannelCode, SoftValuesWeighTheDecision)
 
 TEST(ChannelCode, WrongLengthsAreErrors)
 {
-  EXPECT_THROW(swm::decodeChannel(swm::ChannelCode::Convolutional, std::vector<double>(80), 80),
-    swm::Error);
-  EXPECT_THROW(swm::decodeChannel(swm::ChannelCode::Repetition, std::vector<double>(79), 80),
-    swm::Error);
+  EXPECT_THROW(
+    swm::decodeChannel(swm::ChannelCode::Convolutional, std::vector<double>(80), 80), swm::Error);
+  EXPECT_THROW(
+    swm::decodeChannel(swm::ChannelCode::Repetition, std::vector<double>(79), 80), swm::Error);
   EXPECT_THROW(swm::decodeChannel(swm::ChannelCode::Repetition, {}, 0), swm::Error);
 }
 

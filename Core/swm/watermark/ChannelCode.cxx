@@ -37,8 +37,8 @@ std::array<bool, 2> encoderOutput(unsigned int state, bool bit)
  * the decoder Debian packages: it quantises soft values to 8 bits, keeps its branch table in a
  * global, and starts every other state with a penalty of 63, less than one wrong 8-bit symbol,
  * so its first bits are not maximum-likelihood (measured: with six of the ten channel bits that
- * tell payload bit 0 apart flipped, it still decoded the sent payload). At 64 states and about a hundred steps the search
- * costs microseconds.
+ * tell payload bit 0 apart flipped, it still decoded the sent payload). At 64 states and about a
+ * hundred steps the search costs microseconds.
  */
 Bits viterbiDecode(const std::vector<double>& soft, Index payloadBits)
 {
@@ -67,8 +67,7 @@ Bits viterbiDecode(const std::vector<double>& soft, Index payloadBits)
           continue;
         }
         const std::array<bool, 2> out = encoderOutput(state, bit);
-        const double candidate =
-          metric[state] + (out[0] ? s0 : -s0) + (out[1] ? s1 : -s1);
+        const double candidate = metric[state] + (out[0] ? s0 : -s0) + (out[1] ? s1 : -s1);
         const unsigned int target = ((state << 1) | (bit ? 1U : 0U)) & (StateCount - 1);
         // Ties go to the lower predecessor, so the result never depends on rounding order.
         if (candidate > next[target])

@@ -147,11 +147,6 @@ double patchWeight(const Eigen::MatrixXd& r, double coverage, const WatermarkLay
     : coverage;
 }
 
-} // namespace
-
-namespace
-{
-
 /// Per channel bit: the weighted correlation sum Q, its z-score and its normalised values.
 struct ChannelReading
 {
