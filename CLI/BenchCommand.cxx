@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "Experiments.h"
 #include "Robustness.h"
 
 #include <CLI/CLI.hpp>
@@ -53,6 +54,14 @@ std::string describe(const BenchOptions& options)
       line += " " + m;
     }
   }
+  for (const std::string& a : s.attacks)
+  {
+    line += " --attacks '" + a + "'";
+  }
+  for (const std::string& p : s.protocols)
+  {
+    line += " --protocols " + p;
+  }
   line += options.seedsGiven ? " --seeds " + std::to_string(s.seeds) : "";
   line += s.threads ? " --threads " + std::to_string(s.threads) : "";
   line += options.code != defaultChannelCodeName() ? " --code " + options.code : "";
@@ -73,15 +82,18 @@ void runBench(BenchOptions& options)
   s.commandLine = describe(options);
   if (!options.only.empty())
   {
-    s.paper = s.grid = s.timing = false;
+    s.paper = s.grid = s.null = s.timing = false;
     for (const std::string& part : options.only)
     {
-      (part == "paper" ? s.paper : part == "grid" ? s.grid : s.timing) = true;
+      (part == "paper"     ? s.paper
+          : part == "grid" ? s.grid
+          : part == "null" ? s.null
+                           : s.timing) = true;
     }
   }
   else if (s.quick)
   {
-    s.timing = false;
+    s.null = s.timing = false;
   }
   if (s.models.empty())
   {
@@ -96,6 +108,7 @@ void runBench(BenchOptions& options)
     s.seeds = 1;
   }
   // Checked before the long run, so that a refusal costs nothing.
+  swmbench::selectedAttacks(s);
   std::error_code status;
   if (fs::is_directory(s.out, status))
   {
@@ -135,8 +148,15 @@ void addBenchCommand(CLI::App& app)
     ->each([options](const std::string&) { options->seedsGiven = true; });
   command->add_flag("--quick", s.quick,
     "The paper's experiments, and the grid on one small model and one seed (minutes)");
-  command->add_option("--only", options->only, "Run only some parts: paper, grid, timing")
-    ->check(CLI::IsMember({ "paper", "grid", "timing" }));
+  command
+    ->add_option("--only", options->only,
+      "Run only some parts: paper, grid, null (unmarked meshes read with the right key), timing")
+    ->check(CLI::IsMember({ "paper", "grid", "null", "timing" }));
+  command->add_option("--attacks", s.attacks,
+    "Only these attacks of the grid and the null part, each as its family and level, as the "
+    "report names them (\"cropping 50%\", \"subdivision Loop\")");
+  command->add_option("--protocols", s.protocols, "Only these protocols of the grid")
+    ->check(CLI::IsMember({ "geometric", "perceptual" }));
   command->add_flag("--timing", options->timingOnly,
     "Only the embed and extract times of the paper's horse case (on --horse, or on the bunny), "
     "with 1 and 2 threads");

@@ -9,6 +9,7 @@
 
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
 
@@ -81,6 +82,37 @@ std::vector<GridAttack> gridAttacks()
     { { "simplify", { { "ratio", "0.5" } } }, { "crop", { { "fraction", "0.1" } } },
       { "similarity", {} } });
   return attacks;
+}
+
+std::string cellName(const GridAttack& attack)
+{
+  return attack.family + " " + attack.level;
+}
+
+std::vector<GridAttack> selectedAttacks(const Settings& settings)
+{
+  const std::vector<GridAttack> all = gridAttacks();
+  if (settings.attacks.empty())
+  {
+    return all;
+  }
+  std::vector<GridAttack> selected;
+  for (const std::string& name : settings.attacks)
+  {
+    const auto found = std::find_if(
+      all.begin(), all.end(), [&](const GridAttack& a) { return cellName(a) == name; });
+    if (found == all.end())
+    {
+      std::string known;
+      for (const GridAttack& a : all)
+      {
+        known += (known.empty() ? "" : ", ") + cellName(a);
+      }
+      throw CommandError("the grid has no attack '" + name + "'; it has " + known);
+    }
+    selected.push_back(*found);
+  }
+  return selected;
 }
 
 vtkSmartPointer<vtkPolyData> applyAttack(

@@ -16,7 +16,7 @@ namespace swmbench
 const std::vector<std::string>& reportFiles()
 {
   static const std::vector<std::string> files = { "benchmark.md", "results.csv", "trials.csv",
-    "embeddings.csv", "paper.csv", "summary.json", "timing.json" };
+    "embeddings.csv", "paper.csv", "null.csv", "summary.json", "timing.json" };
   return files;
 }
 
@@ -29,29 +29,32 @@ int runBenchmark(const Settings& settings)
     throw CommandError("cannot create the folder " + settings.out + ": " + status.message());
   }
   const auto start = Clock::now();
-  std::vector<PaperCase> paper;
+  BenchmarkResults results;
   if (settings.paper)
   {
     std::printf("== the paper's experiments\n");
-    paper = runPaperCases(settings);
+    results.paper = runPaperCases(settings);
   }
-  GridResults grid;
   if (settings.grid)
   {
     std::printf("== the attack grid of the 2010 benchmark\n");
-    grid = runGrid(settings);
+    results.grid = runGrid(settings);
   }
-  nlohmann::json timing;
+  if (settings.null)
+  {
+    std::printf("== unmarked meshes, read with the right key\n");
+    results.null = runNull(settings, results.grid);
+  }
   if (settings.timing)
   {
     std::printf("== timings\n");
-    timing = runTiming(settings);
+    results.timing = runTiming(settings);
   }
-  writeReport(settings, paper, grid, timing);
+  writeReport(settings, results);
   std::printf("benchmark finished in %.0f s\n", since(start));
   // Our method must lose no bit of the paper's cases; the paper's own is measured, not held to it.
   int lost = 0;
-  for (const PaperCase& c : paper)
+  for (const PaperCase& c : results.paper)
   {
     lost += c.method == swm::methodName(swm::Method::SpectralWatermark) ? c.found.bitErrors : 0;
   }

@@ -227,7 +227,9 @@ Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
     vtkPolyData* out = extract->GetOutput();
     result.bitErrors = static_cast<int>(field(out, "BitErrors"));
     result.detected = field(out, "Detected") != 0.0;
+    result.verified = field(out, "Verified") != 0.0;
     result.score = field(out, "DetectionScore");
+    result.log10FalseAlarm = field(out, "Log10FalseAlarmProbability");
   }
   catch (const CommandError& error)
   {
@@ -367,14 +369,25 @@ const std::vector<std::pair<std::string, std::string>>& gridModels()
   return models;
 }
 
+namespace
+{
+
+std::vector<std::string> selectedProtocols(const Settings& settings)
+{
+  return settings.protocols.empty() ? std::vector<std::string>{ "geometric", "perceptual" }
+                                    : settings.protocols;
+}
+
+} // namespace
+
 GridResults runGrid(const Settings& settings)
 {
   GridResults results;
-  const std::vector<GridAttack> attacks = gridAttacks();
+  const std::vector<GridAttack> attacks = selectedAttacks(settings);
   for (const std::string& name : settings.models)
   {
     const Model m = model(name, settings.data);
-    for (const std::string protocol : { "geometric", "perceptual" })
+    for (const std::string& protocol : selectedProtocols(settings))
     {
       const auto calibrationStart = Clock::now();
       const double strength = calibrate(m, protocol, settings.threads, settings.channelCode);
@@ -444,6 +457,57 @@ GridResults runGrid(const Settings& settings)
     }
   }
   return results;
+}
+
+std::vector<NullTrial> runNull(const Settings& settings, const GridResults& grid)
+{
+  std::vector<NullTrial> trials;
+  const std::vector<GridAttack> attacks = selectedAttacks(settings);
+  for (const std::string& name : settings.models)
+  {
+    const Model m = model(name, settings.data);
+    const auto calibrated = std::find_if(grid.embeddings.begin(), grid.embeddings.end(),
+      [&](const Embedding& e) { return e.model == name && e.protocol == "geometric"; });
+    const double strength = calibrated != grid.embeddings.end()
+      ? calibrated->strength
+      : calibrate(m, "geometric", settings.threads, settings.channelCode);
+    const std::string key = "bench key 1";
+    const std::string message = randomMessage(1);
+    const Watermarked w = embed(m.mesh, FromTheMesh, 0, key, message, FromTheMesh, strength,
+      settings.threads, settings.channelCode);
+    auto extract = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
+    extract->SetKey(key.c_str());
+    int detected = 0;
+    int verified = 0;
+    double smallest = 0.0;
+    for (int seed = 1; seed <= settings.seeds; ++seed)
+    {
+      for (const GridAttack& a : attacks)
+      {
+        NullTrial t{ m.name, seed, a.family, a.level, {} };
+        try
+        {
+          // The original, never watermarked: its seeds differ from the grid's.
+          const vtkSmartPointer<vtkPolyData> attacked = applyAttack(m.mesh, a.steps, 1000 + seed);
+          t.found = extractWatermark(w.reference, attacked, extract, message, settings.threads);
+        }
+        catch (const CommandError& error)
+        {
+          t.found.error = error.what();
+        }
+        detected += t.found.detected ? 1 : 0;
+        verified += t.found.verified ? 1 : 0;
+        smallest = std::min(smallest, t.found.log10FalseAlarm);
+        trials.push_back(t);
+      }
+    }
+    std::printf("%s: %d unmarked meshes (beta %.4g), %d detected, %d verified, smallest "
+                "false-alarm probability 10^%.2f\n",
+      m.name.c_str(), settings.seeds * static_cast<int>(attacks.size()), strength, detected,
+      verified, smallest);
+    std::fflush(stdout);
+  }
+  return trials;
 }
 
 } // namespace swmbench

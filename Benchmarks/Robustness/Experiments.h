@@ -38,6 +38,13 @@ struct GridAttack
 /// The grid: the attacks of the 2010 benchmark, and a few more, at their levels.
 std::vector<GridAttack> gridAttacks();
 
+/// An attack's name in the grid: its family and its level, as in "cropping 50%".
+std::string cellName(const GridAttack& attack);
+
+/// The grid's attacks that Settings::attacks names (all when it names none). Throws
+/// CommandError for a name the grid does not have, listing those it has.
+std::vector<GridAttack> selectedAttacks(const Settings& settings);
+
 /// Applies the steps in turn; step k of a random attack draws from seed 16 `seed` + k. Throws
 /// CommandError on failure.
 vtkSmartPointer<vtkPolyData> applyAttack(
@@ -49,7 +56,9 @@ struct Extraction
   int bitErrors = -1;
   int bits = 0;
   bool detected = false;
+  bool verified = false; ///< the checksum matched
   double score = 0.0;
+  double log10FalseAlarm = 0.0;
   double seconds = 0.0;
   std::string error; ///< the pipeline failed; the bits count as lost
 };
@@ -108,6 +117,21 @@ struct GridResults
   std::vector<Trial> trials;
 };
 GridResults runGrid(const Settings& settings);
+
+/// An unmarked mesh read with the right key: one model's original under one attack.
+struct NullTrial
+{
+  std::string model;
+  int seed = 0;
+  std::string family;
+  std::string level;
+  Extraction found;
+};
+
+/// Each model's original, attacked by every attack of the grid with each seed, and read
+/// against a reference of that model watermarked at the geometric protocol's strength (taken
+/// from `grid` when it has it, calibrated otherwise), with that reference's key.
+std::vector<NullTrial> runNull(const Settings& settings, const GridResults& grid);
 
 /// Embed and extract wall times for the paper's horse case, at 1 and 2 threads.
 nlohmann::json runTiming(const Settings& settings);

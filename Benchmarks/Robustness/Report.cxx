@@ -132,6 +132,7 @@ struct ReportData
   const std::vector<PaperCase>& paper;
   const GridResults& grid;
   const nlohmann::json& timing;
+  const std::vector<NullTrial>& null;
   std::vector<Row> rows;
   nlohmann::json summary;
 };
@@ -207,6 +208,57 @@ ReportTable paperTable(const ReportData& d)
   return table;
 }
 
+ReportTable nullTable(const ReportData& d)
+{
+  ReportTable table({ { "model" }, { "seed" }, { "attack" }, { "level" }, { "detected" },
+    { "verified" }, { "score" }, { "log10_false_alarm" }, { "seconds" }, { "error" } });
+  for (const NullTrial& t : d.null)
+  {
+    table.addRow({ t.model, std::to_string(t.seed), t.family, t.level, t.found.detected ? "1" : "0",
+      t.found.verified ? "1" : "0", number(t.found.score), number(t.found.log10FalseAlarm),
+      number(t.found.seconds, "%.3f"), t.found.error });
+  }
+  return table;
+}
+
+/// What the unmarked meshes of a model gave.
+struct NullCounts
+{
+  int trials = 0;
+  int detected = 0;
+  int verified = 0;
+  int belowPercent = 0; ///< P <= 0.01
+  int belowTenth = 0;   ///< P <= 0.1
+  int errors = 0;
+  double smallest = 0.0; ///< log10 P
+};
+
+/// The counts per model, in the order run, then "all".
+std::vector<std::pair<std::string, NullCounts>> countNull(const std::vector<NullTrial>& trials)
+{
+  std::vector<std::pair<std::string, NullCounts>> models;
+  NullCounts all;
+  for (const NullTrial& t : trials)
+  {
+    if (models.empty() || models.back().first != t.model)
+    {
+      models.push_back({ t.model, {} });
+    }
+    for (NullCounts* c : { &models.back().second, &all })
+    {
+      ++c->trials;
+      c->detected += t.found.detected ? 1 : 0;
+      c->verified += t.found.verified ? 1 : 0;
+      c->belowPercent += t.found.log10FalseAlarm <= -2.0 ? 1 : 0;
+      c->belowTenth += t.found.log10FalseAlarm <= -1.0 ? 1 : 0;
+      c->errors += t.found.error.empty() ? 0 : 1;
+      c->smallest = std::min(c->smallest, t.found.log10FalseAlarm);
+    }
+  }
+  models.push_back({ "all", all });
+  return models;
+}
+
 // The Markdown report, section by section. Each writes its section, blank line included.
 
 void writeIntroduction(std::ostream& md, const Settings& settings)
@@ -265,6 +317,13 @@ void writeSummary(std::ostream& md, ReportData& d)
       d.summary["paper_cases_clean" + suffix] = clean;
       d.summary["paper_bits_lost" + suffix] = lost;
     }
+  }
+  if (!d.null.empty())
+  {
+    const NullCounts all = countNull(d.null).back().second;
+    md << "- Unmarked meshes read with the right key: " << all.detected << " of " << all.trials
+       << " detected, " << all.verified << " verified; " << all.belowPercent
+       << " had a false-alarm probability of 0.01 or less.\n";
   }
   for (const std::string protocol : { "geometric", "perceptual" })
   {
@@ -352,6 +411,41 @@ void writePaperCases(std::ostream& md, const ReportData& d)
       c.found.detected ? "yes" : "no", number(c.found.seconds, "%.1f") });
   }
   md << table.markdown() << "\n";
+}
+
+/// The unmarked meshes per model: detections, verified messages, and how often the stated
+/// false-alarm probability P fell at or below 0.01 and 0.1 (under the null, at most that share).
+void writeNullTrials(std::ostream& md, ReportData& d)
+{
+  if (d.null.empty())
+  {
+    return;
+  }
+  md << "## Unmarked meshes, read with the right key\n\n"
+     << "Each model's original, never watermarked, under every attack of the grid (seeds 1000 + "
+        "seed), read through the same pipeline against a reference of that model watermarked at "
+        "the geometric protocol's strength, with that reference's key and message. None may be "
+        "detected (at P <= 1e-6) or verified; if the stated false-alarm probability P is honest, "
+        "at most a share alpha of them has P <= alpha, up to chance: the meshes of one model share "
+        "a "
+        "key and a reference, so they are not independent draws.\n\n";
+  ReportTable table(
+    { { "model" }, { "unmarked meshes", Align::Right }, { "detected", Align::Right },
+      { "verified", Align::Right }, { "P <= 0.01", Align::Right }, { "P <= 0.1", Align::Right },
+      { "smallest P", Align::Right }, { "pipeline errors", Align::Right } });
+  const std::vector<std::pair<std::string, NullCounts>> models = countNull(d.null);
+  const NullCounts& all = models.back().second;
+  for (const auto& [model, c] : models)
+  {
+    table.addRow({ model, std::to_string(c.trials), std::to_string(c.detected),
+      std::to_string(c.verified), std::to_string(c.belowPercent), std::to_string(c.belowTenth),
+      "10^" + number(c.smallest, "%.2f"), std::to_string(c.errors) });
+  }
+  md << table.markdown() << "\n";
+  d.summary["null"] = { { "trials", all.trials }, { "detected", all.detected },
+    { "verified", all.verified }, { "below_percent", all.belowPercent },
+    { "below_tenth", all.belowTenth }, { "smallest_log10_false_alarm", all.smallest },
+    { "pipeline_errors", all.errors } };
 }
 
 void writeEmbeddings(std::ostream& md, const ReportData& d)
@@ -495,8 +589,12 @@ std::string markdownReport(ReportData& d)
   std::ostringstream md;
   writeIntroduction(md, d.settings);
   writeSummary(md, d);
-  writeFailures(md, d);
+  if (!d.rows.empty())
+  {
+    writeFailures(md, d);
+  }
   writePaperCases(md, d);
+  writeNullTrials(md, d);
   if (!d.grid.embeddings.empty())
   {
     writeEmbeddings(md, d);
@@ -541,10 +639,10 @@ void drawPlots(const Settings& settings)
 
 } // namespace
 
-void writeReport(const Settings& settings, const std::vector<PaperCase>& paper,
-  const GridResults& grid, const nlohmann::json& timing)
+void writeReport(const Settings& settings, const BenchmarkResults& results)
 {
-  ReportData d{ settings, paper, grid, timing, aggregate(grid), {} };
+  ReportData d{ settings, results.paper, results.grid, results.timing, results.null,
+    aggregate(results.grid), {} };
   d.summary["command"] = settings.commandLine;
   d.summary["quick"] = settings.quick;
   d.summary["seeds"] = settings.seeds;
@@ -556,11 +654,12 @@ void writeReport(const Settings& settings, const std::vector<PaperCase>& paper,
   write(out / "results.csv", resultsTable(d).csv());
   write(out / "embeddings.csv", embeddingsTable(d).csv());
   write(out / "paper.csv", paperTable(d).csv());
+  write(out / "null.csv", nullTable(d).csv());
   write(out / "benchmark.md", report);
   write(out / "summary.json", d.summary.dump(2) + "\n");
-  if (!timing.is_null())
+  if (!results.timing.is_null())
   {
-    write(out / "timing.json", timing.dump(2) + "\n");
+    write(out / "timing.json", results.timing.dump(2) + "\n");
   }
   if (!d.rows.empty())
   {

@@ -12,10 +12,18 @@
 namespace swmbench
 {
 
+/// What the benchmark found, part by part; a part not run is empty.
+struct BenchmarkResults
+{
+  std::vector<PaperCase> paper;
+  GridResults grid;
+  std::vector<NullTrial> null;
+  nlohmann::json timing;
+};
+
 /// Writes the CSV files, the Markdown report and summary.json into settings.out, and draws the
 /// plots (with settings.plotScript); timing.json too when there are timings.
-void writeReport(const Settings& settings, const std::vector<PaperCase>& paper,
-  const GridResults& grid, const nlohmann::json& timing);
+void writeReport(const Settings& settings, const BenchmarkResults& results);
 
 } // namespace swmbench
 

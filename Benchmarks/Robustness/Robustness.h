@@ -29,6 +29,10 @@ struct Settings
   std::string plotScript;
   /// The grid's models (bunny, boot, human, elephant, spot).
   std::vector<std::string> models;
+  /// The grid's cells to run, as cellName() prints them ("cropping 50%"); empty runs them all.
+  std::vector<std::string> attacks;
+  /// The grid's protocols to run (geometric, perceptual); empty runs both.
+  std::vector<std::string> protocols;
   /// The request as a command line, for the report.
   std::string commandLine;
   int seeds = 5;
@@ -42,6 +46,8 @@ struct Settings
   /// The parts to run.
   bool paper = true;
   bool grid = true;
+  /// Unmarked meshes read with the right key: each model's original under each attack.
+  bool null = true;
   bool timing = true;
   ///@}
 };

@@ -17,3 +17,12 @@ add_test(NAME bench.programs
     "$<TARGET_FILE:swm-bench-rays>" "$<TARGET_FILE:swm-bench-remesh>"
     "$<TARGET_FILE:swm-bench-code>" "${SWM_DATA_DIR}")
 set_tests_properties(bench.programs PROPERTIES LABELS "bench")
+
+# The grid's hardest cells (50% crop, Loop, 50 smoothing steps), one test per bundled model of
+# the grid, at the geometric protocol (about a minute each; the bunny a few).
+foreach(model IN ITEMS bunny boot human elephant spot)
+  add_test(NAME bench.hardest-cells.${model}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchHardestCells.py"
+      "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}" ${model})
+  set_tests_properties(bench.hardest-cells.${model} PROPERTIES LABELS "bench" TIMEOUT 1500)
+endforeach()

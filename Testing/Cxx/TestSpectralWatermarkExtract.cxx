@@ -207,6 +207,76 @@ TEST(SpectralWatermarkExtract, WrongKeysAndTheOriginalAreNotDetected)
   }
 }
 
+TEST(SpectralWatermarkExtract, AThousandUnmarkedMeshesAreNotDetected)
+{
+  // 1,000 different unmarked meshes, all read with the right key: the original under uniform or
+  // Gaussian noise of 0.05% to 0.5% of the diagonal, alone, after 1 to 50 smoothing steps, or
+  // before 7- to 11-bit quantisation, each drawn from its own seed. These keep the connectivity,
+  // so the suspect is read as an aligned and resampled one is (the benchmark's null part runs
+  // the whole pipeline on every attack of its grid). Each has its own residual, unlike 1,000
+  // keys on one mesh, and smoothing and quantisation make it structured, as real edits do.
+  const Embedded& b = bunny();
+  const int meshes = 1000;
+  auto filter = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
+  filter->SetReferenceData(b.reference);
+  filter->SetKey("bunny key");
+  swmtest::MessageCatcher catcher(filter);
+  int detections = 0;
+  int verifications = 0;
+  int belowPercent = 0;
+  int belowTenth = 0;
+  double smallest = 0.0;
+  for (int k = 0; k < meshes; ++k)
+  {
+    auto noise = vtkSmartPointer<vtkMeshAttack>::New();
+    noise->SetAttackType(vtkMeshAttack::NOISE);
+    noise->SetNoiseDistribution(k % 2 ? vtkMeshAttack::GAUSSIAN : vtkMeshAttack::UNIFORM);
+    noise->SetAmplitude(0.0005 + 0.0045 * ((k * 37) % 100) / 99.0);
+    noise->SetSeed(k);
+    auto edit = vtkSmartPointer<vtkMeshAttack>::New();
+    const int kind = (k / 2) % 3; // noise alone, smoothing then noise, noise then quantisation
+    edit->SetAttackType(kind == 2 ? vtkMeshAttack::QUANTIZATION : vtkMeshAttack::SMOOTHING);
+    edit->SetIterations(kind == 0 ? 0 : 1 + (k * 7) % 50);
+    edit->SetLambda(0.03);
+    edit->SetQuantizationBits(7 + k % 5);
+    if (kind == 1)
+    {
+      edit->SetInputData(b.patched);
+      noise->SetInputConnection(edit->GetOutputPort());
+      filter->SetSuspectConnection(noise->GetOutputPort());
+    }
+    else
+    {
+      noise->SetInputData(b.patched);
+      edit->SetInputConnection(noise->GetOutputPort());
+      filter->SetSuspectConnection(edit->GetOutputPort());
+    }
+    filter->Update();
+    const Extracted found = swmtest::readExtraction(filter, catcher);
+    ASSERT_EQ(found.errors, "") << k;
+    ASSERT_TRUE(found.ran) << k;
+    detections += found.detected ? 1 : 0;
+    verifications += found.verified ? 1 : 0;
+    belowPercent += found.log10FalseAlarm <= -2.0 ? 1 : 0;
+    belowTenth += found.log10FalseAlarm <= -1.0 ? 1 : 0;
+    smallest = std::min(smallest, found.log10FalseAlarm);
+  }
+  std::cout << meshes << " unmarked meshes, the right key: " << detections
+            << " detections at 1e-6, " << verifications << " verified, " << belowPercent
+            << " with P <= 0.01, " << belowTenth << " with P <= 0.1, smallest P 10^" << smallest
+            << "\n";
+  EXPECT_EQ(detections, 0);
+  EXPECT_EQ(verifications, 0);
+  EXPECT_LE(belowPercent, 0.01 * meshes + 3.0 * std::sqrt(0.01 * 0.99 * meshes));
+  EXPECT_LE(belowTenth, 0.1 * meshes + 3.0 * std::sqrt(0.1 * 0.9 * meshes));
+  swmtest::recordFigure("null_unmarked_meshes_trials", meshes);
+  swmtest::recordFigure("null_unmarked_meshes_detections", detections);
+  swmtest::recordFigure("null_unmarked_meshes_verified", verifications);
+  swmtest::recordFigure("null_unmarked_meshes_share_below_percent", belowPercent / double(meshes));
+  swmtest::recordFigure("null_unmarked_meshes_share_below_tenth", belowTenth / double(meshes));
+  swmtest::recordFigure("null_unmarked_meshes_smallest_log10_p", smallest);
+}
+
 TEST(SpectralWatermarkExtract, RemovingTheShapeResponseHelpsAfterSmoothing)
 {
   // The README's case: the small bunny, patches of 500, 64 bits, chip rate 3, strength 0.002,
