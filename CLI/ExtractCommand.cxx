@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 namespace swmcli
 {
@@ -170,6 +171,24 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   {
     report["bit_errors"] = static_cast<int>(numberField(fields, "BitErrors"));
   }
+  if (fields->GetArray("ChannelGain"))
+  {
+    const auto values = [fields](const char* name)
+    {
+      std::vector<double> v;
+      vtkDataArray* array = fields->GetArray(name);
+      for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+      {
+        v.push_back(array->GetTuple1(i));
+      }
+      return v;
+    };
+    report["channel"] = { { "gain", numberField(fields, "ChannelGain") },
+      { "noise", numberField(fields, "ChannelNoise") },
+      { "eb_n0_db", numberField(fields, "ChannelEbN0dB") },
+      { "capacity_bits", numberField(fields, "ChannelCapacityBits") },
+      { "part_gain", values("ChannelPartGain") }, { "part_snr", values("ChannelPartSNR") } };
+  }
   nlohmann::json patches = nlohmann::json::array();
   for (vtkIdType p = 0; correlation && p < correlation->GetNumberOfTuples(); ++p)
   {
@@ -249,6 +268,17 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   {
     std::printf(
       "bit errors: %d of %zu\n", static_cast<int>(numberField(fields, "BitErrors")), bits.size());
+  }
+  if (fields->GetArray("ChannelGain"))
+  {
+    const double capacity = numberField(fields, "ChannelCapacityBits");
+    std::printf("channel: %.2f of the embedded amplitude left, Eb/N0 %.1f dB, capacity %.0f bits "
+                "for a %zu-bit message%s\n",
+      numberField(fields, "ChannelGain"), numberField(fields, "ChannelEbN0dB"), capacity,
+      bits.size(),
+      capacity < static_cast<double>(bits.size())
+        ? ": out of reach, no code reads it reliably at this strength and band"
+        : "");
   }
   vtkDataArray* correlation = fields->GetArray("PatchCorrelation");
   vtkDataArray* coverage = fields->GetArray("PatchCoverage");

@@ -21,6 +21,7 @@ add_library(swm_core SHARED
   swm/spectrum/SpectrumCache.cxx
   swm/spectrum/SpectrumSlicing.cxx
   swm/watermark/ChannelCode.cxx
+  swm/watermark/ChannelMeasurement.cxx
   swm/watermark/ChipSequence.cxx
   swm/watermark/Embedding.cxx
   swm/watermark/Extraction.cxx

@@ -6,6 +6,7 @@
 #include "swmVTKBridge.h"
 #include "vtkConnectivityResample.h"
 
+#include "swm/watermark/ChannelMeasurement.h"
 #include "swm/watermark/Extraction.h"
 #include "swm/watermark/KeyFile.h"
 
@@ -23,6 +24,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkSpectralWatermarkExtract);
@@ -102,6 +104,18 @@ void addResultFields(
   fields->AddArray(newDoubleArray("FalseAlarmThreshold", { threshold }));
   fields->AddArray(newDoubleArray("PatchCorrelation", result.patchCorrelation));
   fields->AddArray(newDoubleArray("PatchCoverage", result.patchCoverage));
+}
+
+/// The channel that carried the expected message (see swm::measureChannel()).
+void addChannelFields(vtkFieldData* fields, const swm::ChannelMeasurement& channel)
+{
+  using swm::bridge::newDoubleArray;
+  fields->AddArray(newDoubleArray("ChannelGain", { channel.gain }));
+  fields->AddArray(newDoubleArray("ChannelNoise", { channel.noise }));
+  fields->AddArray(newDoubleArray("ChannelEbN0dB", { swm::decibels(channel.ebN0) }));
+  fields->AddArray(newDoubleArray("ChannelCapacityBits", { channel.capacityBits }));
+  fields->AddArray(newDoubleArray("ChannelPartGain", channel.partGain));
+  fields->AddArray(newDoubleArray("ChannelPartSNR", channel.partSnr));
 }
 
 /// |suspect - reference| on patch vertices, 0 elsewhere.
@@ -304,8 +318,9 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
   // The measurement (the eigen-solves, kept for later suspects), then the key's correlation.
   const swm::SpectralResidual& residual = this->Cached->residualOf(
     reference, suspect, inputs, this->RemoveShapeResponse, swm::bridge::execution(this, 0.0, 0.95));
-  const swm::ExtractionResult result = swm::correlateWatermark(
-    residual, swm::ChipSequence(key.value), inputs.info.layout, this->FalseAlarmThreshold);
+  const swm::ChipSequence chips(key.value);
+  const swm::ExtractionResult result =
+    swm::correlateWatermark(residual, chips, inputs.info.layout, this->FalseAlarmThreshold);
 
   int bitErrors = -1;
   if (!expected.empty())
@@ -320,11 +335,24 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
   vtkFieldData* fields = swm::bridge::copyWithOwnFieldData(output, suspect);
   output->GetPointData()->AddArray(residualArray(inputs));
   output->GetPointData()->SetActiveScalars("WatermarkResidual");
-  addResultFields(fields, result, this->FalseAlarmThreshold, bitErrors);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   fillBitTable(table, result);
   auto tableFields = vtkSmartPointer<vtkFieldData>::New();
-  addResultFields(tableFields, result, this->FalseAlarmThreshold, bitErrors);
+  // The channel is measured when the message is known and some patch was sampled.
+  const bool sampled = std::any_of(
+    residual.coverage.begin(), residual.coverage.end(), [](double c) { return c > 0.0; });
+  const bool measured = !expected.empty() && sampled;
+  const swm::ChannelMeasurement channel = measured
+    ? swm::measureChannel(residual, chips, inputs.info.layout, expected)
+    : swm::ChannelMeasurement{};
+  for (vtkFieldData* f : { fields, tableFields.Get() })
+  {
+    addResultFields(f, result, this->FalseAlarmThreshold, bitErrors);
+    if (measured)
+    {
+      addChannelFields(f, channel);
+    }
+  }
   table->SetFieldData(tableFields);
   this->UpdateProgress(1.0);
   return 1;

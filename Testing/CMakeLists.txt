@@ -19,6 +19,7 @@ add_executable(swmCoreTests
   Core/TestAlignment.cxx
   Core/TestAttacks.cxx
   Core/TestChannelCode.cxx
+  Core/TestChannelMeasurement.cxx
   Core/TestChipSequence.cxx
   Core/TestDijkstra.cxx
   Core/TestEmbedding.cxx

@@ -230,6 +230,16 @@ Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
     result.verified = field(out, "Verified") != 0.0;
     result.score = field(out, "DetectionScore");
     result.log10FalseAlarm = field(out, "Log10FalseAlarmProbability");
+    result.channelGain = field(out, "ChannelGain");
+    result.ebN0dB = field(out, "ChannelEbN0dB");
+    result.capacityBits = field(out, "ChannelCapacityBits");
+    if (vtkDataArray* parts = out->GetFieldData()->GetArray("ChannelPartGain"))
+    {
+      for (vtkIdType i = 0; i < parts->GetNumberOfTuples(); ++i)
+      {
+        result.partGain.push_back(parts->GetTuple1(i));
+      }
+    }
   }
   catch (const CommandError& error)
   {

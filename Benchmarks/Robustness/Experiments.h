@@ -13,6 +13,7 @@
 
 #include "swmJson.h"
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +60,16 @@ struct Extraction
   bool verified = false; ///< the checksum matched
   double score = 0.0;
   double log10FalseAlarm = 0.0;
+  ///@{
+  /// The channel the expected message went through (vtkSpectralWatermarkExtract's Channel
+  /// fields; NaN when nothing was sampled): the amplitude's share left, the energy per message
+  /// bit over the noise density, the Gaussian channel's capacity, and the gain per quarter of
+  /// the band, lowest first.
+  double channelGain = std::nan("");
+  double ebN0dB = std::nan("");
+  double capacityBits = std::nan("");
+  std::vector<double> partGain;
+  ///@}
   double seconds = 0.0;
   std::string error; ///< the pipeline failed; the bits count as lost
 };

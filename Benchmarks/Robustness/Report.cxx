@@ -42,6 +42,8 @@ struct Row
   double strength = 0.0;
   std::vector<double> ber;
   std::vector<double> attackMRMS;
+  std::vector<double> ebN0dB;
+  std::vector<double> capacityBits;
   int failures = 0;
   int detected = 0;
   std::string firstError;
@@ -70,11 +72,14 @@ std::vector<Row> aggregate(const GridResults& grid)
     if (found == index.end())
     {
       found = index.emplace(key, rows.size()).first;
-      rows.push_back({ t.model, t.protocol, t.family, t.level, t.strength, {}, {}, 0, 0, {} });
+      rows.push_back(
+        { t.model, t.protocol, t.family, t.level, t.strength, {}, {}, {}, {}, 0, 0, {} });
     }
     Row& r = rows[found->second];
     r.ber.push_back(bitErrorRate(t.found));
     r.attackMRMS.push_back(t.attackMRMS);
+    r.ebN0dB.push_back(t.found.ebN0dB);
+    r.capacityBits.push_back(t.found.capacityBits);
     r.detected += t.found.detected ? 1 : 0;
     if (!t.found.error.empty())
     {
@@ -143,13 +148,21 @@ ReportTable trialsTable(const ReportData& d)
 {
   ReportTable table({ { "model" }, { "protocol" }, { "seed" }, { "attack" }, { "level" },
     { "bits" }, { "bit_errors" }, { "ber" }, { "detected" }, { "score" }, { "attack_mrms" },
-    { "seconds" }, { "error" } });
+    { "channel_gain" }, { "eb_n0_db" }, { "capacity_bits" }, { "part_gain" }, { "seconds" },
+    { "error" } });
   for (const Trial& t : d.grid.trials)
   {
+    std::string parts;
+    for (const double g : t.found.partGain)
+    {
+      parts += (parts.empty() ? "" : " ") + number(g, "%.3f");
+    }
     table.addRow({ t.model, t.protocol, std::to_string(t.seed), t.family, t.level,
       std::to_string(t.found.bits), std::to_string(t.found.bitErrors),
       number(bitErrorRate(t.found)), t.found.detected ? "1" : "0", number(t.found.score),
-      number(t.attackMRMS), number(t.found.seconds, "%.3f"), t.found.error });
+      number(t.attackMRMS), number(t.found.channelGain, "%.4f"), number(t.found.ebN0dB, "%.2f"),
+      number(t.found.capacityBits, "%.1f"), parts, number(t.found.seconds, "%.3f"),
+      t.found.error });
   }
   return table;
 }
@@ -331,6 +344,7 @@ void writeSummary(std::ostream& md, ReportData& d)
     std::vector<double> geometry;
     int levels = 0;
     int cleanLevels = 0;
+    int outOfReach = 0; // not clean, and the channel's capacity is below the message
     for (const Row& r : d.rows)
     {
       if (r.protocol != protocol)
@@ -339,6 +353,7 @@ void writeSummary(std::ostream& md, ReportData& d)
       }
       ++levels;
       cleanLevels += r.maximumBER() == 0.0 ? 1 : 0;
+      outOfReach += r.maximumBER() > 0.0 && mean(r.capacityBits) < 64.0 ? 1 : 0;
       all.insert(all.end(), r.ber.begin(), r.ber.end());
       if (isGeometryAttack(r.family))
       {
@@ -353,9 +368,12 @@ void writeSummary(std::ostream& md, ReportData& d)
        << levels << " (model, attack, level) cells; mean BER " << number(mean(all), "%.4f")
        << " over all of them, " << number(mean(geometry), "%.4f")
        << " over the benchmark's geometry attacks (uniform noise, Laplacian smoothing, "
-          "quantization).\n";
+          "quantization). Of the "
+       << levels - cleanLevels << " cells not read cleanly, " << outOfReach
+       << " had a channel capacity below the message's 64 bits.\n";
     d.summary[protocol] = { { "cells", levels }, { "clean_cells", cleanLevels },
-      { "mean_ber", mean(all) }, { "mean_ber_geometry_attacks", mean(geometry) } };
+      { "cells_out_of_reach", outOfReach }, { "mean_ber", mean(all) },
+      { "mean_ber_geometry_attacks", mean(geometry) } };
   }
   md << "\n";
 }
@@ -379,16 +397,23 @@ void writeFailures(std::ostream& md, const ReportData& d)
     return;
   }
   md << "Worst first. BER is the share of the 64 bits read wrong; \"detected\" is the share "
-        "of seeds whose mesh the detector still declares watermarked.\n\n";
+        "of seeds whose mesh the detector still declares watermarked. Eb/N0 and capacity measure "
+        "the channel on the band's coefficients with the message known (mean over seeds; see "
+        "swm::measureChannel()): the energy per message bit over the noise density, which no "
+        "code reads below -1.59 dB, and the bits that a Gaussian channel of the measured gain "
+        "and noise carries over the band with any code. Below 64 bits, the message is out of "
+        "reach at this band and strength.\n\n";
   ReportTable table({ { "model" }, { "protocol" }, { "attack" }, { "level" },
     { "mean BER", Align::Right }, { "max BER", Align::Right }, { "detected", Align::Right },
-    { "attack MRMS (% diag)", Align::Right }, { "pipeline errors" } });
+    { "attack MRMS (% diag)", Align::Right }, { "Eb/N0 (dB)", Align::Right },
+    { "capacity (bits)", Align::Right }, { "pipeline errors" } });
   for (const Row* r : failing)
   {
     table.addRow({ r->model, r->protocol, r->family, r->level, number(r->meanBER(), "%.3f"),
       number(r->maximumBER(), "%.3f"),
       std::to_string(r->detected) + "/" + std::to_string(r->ber.size()),
-      number(100.0 * mean(r->attackMRMS), "%.4f"),
+      number(100.0 * mean(r->attackMRMS), "%.4f"), number(mean(r->ebN0dB), "%.2f"),
+      number(mean(r->capacityBits), "%.0f"),
       r->failures ? std::to_string(r->failures) + ": " + r->firstError : "" });
   }
   md << table.markdown() << "\n";
@@ -522,7 +547,10 @@ void writeBERTable(std::ostream& md, const ReportData& d, const std::string& pro
     cells.push_back(number(100.0 * mean(attackDistortion), "%.4f"));
     table.addRow(cells);
   }
-  md << "## Mean BER per attack, " << protocol << " protocol\n\n" << table.markdown() << "\n";
+  if (table.rows() > 0)
+  {
+    md << "## Mean BER per attack, " << protocol << " protocol\n\n" << table.markdown() << "\n";
+  }
 }
 
 /// The published figures of other methods, from literature.json, with their sources.

@@ -232,8 +232,17 @@ class CommandLine(unittest.TestCase):
         self.assertIn("WATERMARK DETECTED", result.stdout)
         self.assertIn("bit errors: 0 of 48", result.stdout)
         self.assertIn("message verified: its checksum matches", result.stdout)
+        self.assertRegex(result.stdout, r"channel: 0\.\d\d of the embedded amplitude left, "
+                         r"Eb/N0 [\d.]+ dB, capacity \d+ bits for a 48-bit message\n")
         report = json.loads(run("extract", out, "--reference", ref, "--key", "cli key",
                                 "--no-align", "--expect", "0xdeadbeefcafe", "--json").stdout)
+        channel = report["channel"]
+        self.assertGreater(channel["gain"], 0.5)
+        self.assertLess(channel["gain"], 1.0)
+        self.assertGreater(channel["capacity_bits"], 48)
+        self.assertGreater(channel["eb_n0_db"], 10)
+        self.assertEqual(len(channel["part_gain"]), 4)
+        self.assertEqual(len(channel["part_snr"]), 4)
         for key in ("detected", "verified", "message", "bits", "false_alarm_probability",
                     "detection_score", "bit_errors", "patches"):
             self.assertIn(key, report)
@@ -251,6 +260,11 @@ class CommandLine(unittest.TestCase):
         self.assertFalse(wrong["verified"])
         self.assertGreater(wrong["false_alarm_probability"], 1e-6)
         self.assertNotIn("bit_errors", wrong)
+        self.assertNotIn("channel", wrong)
+        # With the wrong key, the message's channel carries nothing: out of reach, and said so.
+        lost = run("extract", out, "--reference", ref, "--key", "other key", "--no-align",
+                   "--expect", "0xdeadbeefcafe")
+        self.assertIn("out of reach, no code reads it reliably", lost.stdout)
 
     def test_the_papers_preset_round_trips_and_is_never_read_as_ours(self):
         out, ref = self.path("paper.ply"), self.path("paper_ref.vtp")

@@ -207,6 +207,61 @@ TEST(SpectralWatermarkExtract, WrongKeysAndTheOriginalAreNotDetected)
   }
 }
 
+TEST(SpectralWatermarkExtract, TheChannelIsMeasuredWhenTheMessageIsKnown)
+{
+  const Embedded& b = bunny();
+  struct Channel
+  {
+    bool present = false;
+    double gain = 0.0, ebN0dB = 0.0, capacity = 0.0;
+    vtkIdType parts = 0;
+  };
+  const auto channelOf = [&](vtkPolyData* suspect, const char* expected)
+  {
+    auto filter = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
+    filter->SetReferenceData(b.reference);
+    filter->SetSuspectData(suspect);
+    filter->SetKey("bunny key");
+    filter->SetExpectedMessage(expected);
+    swmtest::MessageCatcher catcher(filter);
+    filter->Update();
+    EXPECT_EQ(catcher.errors(), "");
+    vtkFieldData* fields = filter->GetOutput()->GetFieldData();
+    Channel c;
+    c.present = fields->GetArray("ChannelGain") != nullptr;
+    if (c.present)
+    {
+      c.gain = fields->GetArray("ChannelGain")->GetTuple1(0);
+      c.ebN0dB = fields->GetArray("ChannelEbN0dB")->GetTuple1(0);
+      c.capacity = fields->GetArray("ChannelCapacityBits")->GetTuple1(0);
+      c.parts = fields->GetArray("ChannelPartGain")->GetNumberOfTuples();
+      EXPECT_NE(filter->GetBitTable()->GetFieldData()->GetArray("ChannelGain"), nullptr);
+    }
+    return c;
+  };
+  const Channel intact = channelOf(b.watermarked, BunnyMessage);
+  ASSERT_TRUE(intact.present);
+  std::cout << "intact: gain " << intact.gain << ", Eb/N0 " << intact.ebN0dB << " dB, capacity "
+            << intact.capacity << " bits\n";
+  EXPECT_GT(intact.gain, 0.7);
+  EXPECT_LT(intact.gain, 1.0);
+  EXPECT_GT(intact.capacity, 64.0);
+  EXPECT_EQ(intact.parts, 4);
+  // Noise leaves the amplitude and adds noise: the gain stays, Eb/N0 falls (2.6 dB here; the
+  // intact channel has noise too, what the synthesis window leaks between coefficients).
+  const Channel noisy = channelOf(attack(b.watermarked, vtkMeshAttack::NOISE, 0.003), BunnyMessage);
+  std::cout << "0.3% noise: gain " << noisy.gain << ", Eb/N0 " << noisy.ebN0dB << " dB, capacity "
+            << noisy.capacity << " bits\n";
+  EXPECT_NEAR(noisy.gain, intact.gain, 0.1);
+  EXPECT_LT(noisy.ebN0dB, intact.ebN0dB - 1.0);
+  // No watermark to measure: no gain, and no capacity for the message.
+  const Channel unmarked = channelOf(attack(b.patched, vtkMeshAttack::NOISE, 0.002), BunnyMessage);
+  EXPECT_LT(std::abs(unmarked.gain), 0.1);
+  EXPECT_LT(unmarked.capacity, 64.0);
+  // Without the message there is nothing to measure it with.
+  EXPECT_FALSE(channelOf(b.watermarked, "").present);
+}
+
 TEST(SpectralWatermarkExtract, AThousandUnmarkedMeshesAreNotDetected)
 {
   // 1,000 different unmarked meshes, all read with the right key: the original under uniform or

@@ -52,7 +52,11 @@ attacked = swm.attack(swm.attack(watermarked, "noise", amplitude=0.002, seed=3),
 found = swm.extract(reference, attacked, key="python key", expected="0xbadc0ffee")
 check(found["message"] == "0xbadc0ffee", found)
 check(found["bit_errors"] == 0 and found["detected"] and found["verified"], found)
+channel = found["channel"]
+check(0.1 < channel["gain"] < 1 and channel["capacity_bits"] > 36 and channel["eb_n0_db"] > 0,
+      channel)
 wrong = swm.extract(reference, attacked, key="other key")
+check("channel" not in wrong, wrong)
 check(not wrong["detected"] and not wrong["verified"], wrong)
 
 # A target visibility instead of a strength: met to 0.5%, and the reference records the strength.

@@ -155,7 +155,10 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     verified (detected, and the message's checksum matches), alignment_ok (False when the
     alignment put much of the suspect off the reference, so that a failed read may be the
     alignment's fault), score, false_alarm_probability and, when `expected` is given,
-    bit_errors. The method is the one the reference records; naming the other one
+    bit_errors and channel: the share of the embedded amplitude left (gain), the energy per
+    message bit over the noise density (eb_n0_db) and the bits a Gaussian channel of that gain
+    and noise carries over the band (capacity_bits; below the message's bits it is out of
+    reach). The method is the one the reference records; naming the other one
     ("spectralwatermark" or "ohbuchi2002") is an error.
     """
     method_value = _method(method, from_reference=True)
@@ -200,6 +203,12 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     }
     if expected:
         result["bit_errors"] = int(_field(out, "BitErrors"))
+        if out.GetFieldData().GetArray("ChannelGain"):
+            result["channel"] = {
+                "gain": _field(out, "ChannelGain"),
+                "eb_n0_db": _field(out, "ChannelEbN0dB"),
+                "capacity_bits": _field(out, "ChannelCapacityBits"),
+            }
     return result
 
 
