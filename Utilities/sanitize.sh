@@ -18,6 +18,7 @@ cmake --build build-sanitize -j"$jobs" \
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The paper-scale cases (the horse's settings and the 34,835-vertex bunny end to end, a thousand
-# keys) run in the main build; instrumented, they alone would take most of an hour.
+# keys or unmarked meshes) run in the main build; instrumented, they alone would take most of an
+# hour. The channel measurement runs here through its core tests.
 ctest --test-dir build-sanitize -L 'core|filters|fuzz' -j"$jobs" --output-on-failure \
-  -E 'Horse|LargeBunny|AsInThePaper|BeyondThePaper|SurvivesNoiseSmoothing|WrongKeysAndTheOriginal|ProgressAndAbort|ClosedBunny'
+  -E 'Horse|LargeBunny|AsInThePaper|BeyondThePaper|SurvivesNoiseSmoothing|WrongKeysAndTheOriginal|AThousandUnmarked|TheChannelIsMeasured|ProgressAndAbort|ClosedBunny'
