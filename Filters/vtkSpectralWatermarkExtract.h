@@ -33,12 +33,12 @@
  *
  * With an ExpectedMessage, and some patch sampled, they also carry the channel that message
  * went through (swm::measureChannel()): `ChannelGain` (the share of the embedded amplitude left,
- * about 0.9 untouched), `ChannelNoise` (the noise on the band's coefficients over the
- * amplitude), `ChannelEbN0dB` (energy per message bit over the noise density; no code reads a
- * message below -1.59 dB), `ChannelCapacityBits` (what a Gaussian channel of that gain and noise
- * carries over the band, with any code: below the message's bits, the message is out of reach)
- * and, over four equal parts of the band from the lowest frequencies up, `ChannelPartGain` and
- * `ChannelPartSNR`.
+ * below 1 even untouched: see swm::ChannelMeasurement::gain), `ChannelNoise` (the noise on the
+ * band's coefficients over the amplitude), `ChannelEbN0dB` (energy per message bit over the noise
+ * density; no code reads a message below -1.59 dB), `ChannelCapacityBits` (what a Gaussian channel
+ * of that gain and noise carries over the band, with any code: below the message's bits, the
+ * message is out of reach) and, over four equal parts of the band from the lowest frequencies up,
+ * `ChannelPartGain` and `ChannelPartSNR`.
  *
  * `Detected` (1 or 0) says whether the suspect carries this key's watermark, at the stated
  * false-alarm probability. `Verified` (1 or 0) says whether, besides, the decoded checksum

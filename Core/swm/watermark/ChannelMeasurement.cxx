@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "swm/watermark/ChannelMeasurement.h"
 
-#include "swm/watermark/ChannelCode.h"
-
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace swm
 {
@@ -64,8 +64,7 @@ ChannelMeasurement measureChannel(const SpectralResidual& residual, const ChipSe
     throw Error("the message to measure the channel with has " + std::to_string(message.size()) +
       " bits, and the watermark " + std::to_string(layout.messageLength));
   }
-  const Bits channel =
-    encodeChannel(layout.code, layout.checksumBits > 0 ? withChecksum(message) : message);
+  const Bits channel = layout.channelBits(message);
   const Index length = layout.bandLength();
   std::vector<Sums> parts(ChannelBandParts);
   for (size_t p = 0; p < residual.coverage.size(); ++p)

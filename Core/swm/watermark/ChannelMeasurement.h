@@ -30,8 +30,10 @@ struct ChannelMeasurement
 {
   /// Channel uses: band coefficients of the patches with sampled vertices, times 3 axes.
   Index uses = 0;
-  /// g, by least squares: about 0.9 on an untouched mesh (the synthesis window keeps the rest)
-  /// and less as an attack removes the watermark; negative when it is reversed.
+  /// g, by least squares: below 1 even on an untouched mesh, since the synthesis window keeps
+  /// part (0.66 on the tests' torus with patches of 400, 0.74 on the bunny with patches of 400,
+  /// 0.93 to 0.95 on whole small meshes after 0.05% noise), less as an attack removes the
+  /// watermark, and negative when it is reversed.
   double gain = 0.0;
   /// The spread of what g does not explain, sqrt(mean n_k^2), over alpha.
   double noise = 0.0;

@@ -86,8 +86,7 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
     throw Error("the checksum has " + std::to_string(ChecksumBits) + " bits or none");
   }
   checkCapacity(layout, patches);
-  const Bits channel =
-    encodeChannel(layout.code, layout.checksumBits > 0 ? withChecksum(message) : message);
+  const Bits channel = layout.channelBits(message);
   checkPatchesConnected(graph, patches);
 
   EmbeddingResult result;

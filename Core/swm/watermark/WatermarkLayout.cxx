@@ -127,6 +127,11 @@ Index channelBitPosition(const WatermarkLayout& layout, Index bit)
 
 } // namespace
 
+Bits WatermarkLayout::channelBits(const Bits& message) const
+{
+  return encodeChannel(this->code, this->checksumBits > 0 ? withChecksum(message) : message);
+}
+
 Index WatermarkLayout::channelBitOfChip(Index chip) const
 {
   if (this->method == Method::Ohbuchi2002)

@@ -54,6 +54,9 @@ struct WatermarkLayout
   Index coefficientCount() const { return this->bandStart + this->bandLength(); }
   /// The channel bits the chips carry: the payload's, under the code.
   Index channelLength() const { return swm::channelLength(this->code, this->payloadLength()); }
+  /// The channel bits the chips carry for `message`: the message, with its checksum when the
+  /// layout has one, through the code.
+  Bits channelBits(const Bits& message) const;
   /// The channel bit that chip `chip` carries: contiguous for the paper (eq. 4), else chip mod
   /// channelLength() under repetition, and a golden-ratio interleaving of that under the
   /// convolutional code (see WatermarkLayout).
