@@ -119,11 +119,12 @@ void runBench(BenchOptions& options)
   }
   s.data = dataDirectory(s.data);
   s.plotScript = installedResource("plot_benchmark.py", SWM_SOURCE_PLOT_SCRIPT);
-  const int lost = swmbench::runBenchmark(s);
-  if (lost > 0)
+  const int shortfall = swmbench::runBenchmark(s);
+  if (shortfall > 0)
   {
-    throw CommandError("the paper's experiments lost " + std::to_string(lost) +
-      " bits with the default method; they must lose none");
+    throw CommandError("in the paper's experiments the default method lost " +
+      std::to_string(shortfall) +
+      " bits more than the paper's method; case by case, it must lose no more");
   }
 }
 

@@ -79,6 +79,9 @@ void writeAligned(vtkPolyData* suspect, const std::vector<swm::Point3>& points,
   fields->AddArray(newDoubleArray("AlignmentHitFraction", { result.hitFraction }));
   fields->AddArray(newDoubleArray("AlignmentInlierFraction", { result.suspectInlierFraction }));
   fields->AddArray(newDoubleArray("AlignmentOverlap", { result.overlap }));
+  fields->AddArray(newDoubleArray("AlignmentEquation9Error", { result.equation9Error }));
+  fields->AddArray(
+    newDoubleArray("AlignmentEquation9HitFraction", { result.equation9HitFraction }));
   fields->AddArray(
     newDoubleArray("AlignmentTrusted", { swm::alignmentTrusted(result) ? 1.0 : 0.0 }));
   if (perPatch)

@@ -11,8 +11,12 @@
  * of the kept distances, both sides, over the reference's bounding-box diagonal),
  * `AlignmentHitFraction` (the share of sample rays that hit the suspect),
  * `AlignmentInlierFraction` (the share of the suspect within swm::AlignmentTrustRadius of the
- * reference), `AlignmentOverlap` (the suspect's area over the reference's, at the fitted scale)
- * and `AlignmentTrusted` (1 when the fit can be trusted, see swm::alignmentTrusted(); else 0).
+ * reference), `AlignmentOverlap` (the suspect's area over the reference's, at the fitted scale),
+ * `AlignmentTrusted` (1 when the fit can be trusted, see swm::alignmentTrusted(); else 0), and
+ * the fit as the paper measures it, with either method: `AlignmentEquation9Error` (eq. 9's
+ * point-to-plane distance from each reference triangle's barycentre, averaged over the rays
+ * that hit, over the diagonal) and `AlignmentEquation9HitFraction` (see
+ * swm::AlignmentResult::equation9Error).
  *
  * Coarse step (CoarseMode): MOMENTS matches the principal axes, scale and centre of mass of the
  * surfaces' moments of inertia, computed from Sobol points spread over the triangles by area

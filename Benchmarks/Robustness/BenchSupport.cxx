@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 
 namespace swmbench
 {
@@ -63,6 +64,16 @@ double field(vtkPolyData* mesh, const char* name)
 {
   vtkDataArray* array = mesh->GetFieldData()->GetArray(name);
   return array ? array->GetTuple1(0) : std::nan("");
+}
+
+void writeText(const std::string& path, const std::string& text)
+{
+  std::ofstream stream(path);
+  stream << text;
+  if (!stream)
+  {
+    throw CommandError("cannot write " + path);
+  }
 }
 
 } // namespace swmbench

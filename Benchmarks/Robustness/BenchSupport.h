@@ -42,6 +42,9 @@ double mean(const std::vector<double>& values);
 /// A value as the command line writes it: the shortest text that reads back exactly.
 std::string exactText(double value);
 
+/// Writes `text` into the file at `path`, replacing it; throws CommandError on failure.
+void writeText(const std::string& path, const std::string& text);
+
 /// The first value of a one-value field array of `mesh`, or NaN when there is none.
 double field(vtkPolyData* mesh, const char* name);
 

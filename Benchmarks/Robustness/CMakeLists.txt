@@ -13,6 +13,9 @@ add_library(swm_bench_robustness STATIC
   BenchSupport.cxx
   Benchmark.cxx
   Experiments.cxx
+  PaperExperiments.cxx
+  PaperReport.cxx
+  PaperSpectra.cxx
   Report.cxx
   ReportTable.cxx
   Timing.cxx

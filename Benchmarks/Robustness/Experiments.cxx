@@ -29,28 +29,9 @@
 namespace swmbench
 {
 
-namespace
-{
-
-/// A 64-bit message drawn from the seed, as 0x and 16 hexadecimal digits.
-std::string randomMessage(int seed)
-{
-  std::mt19937_64 random(0x5eed0000u + static_cast<unsigned>(seed));
-  char text[19];
-  std::snprintf(text, sizeof(text), "0x%016llx", static_cast<unsigned long long>(random()));
-  return text;
-}
-
-struct Watermarked
-{
-  vtkSmartPointer<vtkPolyData> mesh;
-  vtkSmartPointer<vtkPolyData> reference;
-  double seconds = 0.0;
-};
-
 Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatches,
   const std::string& key, const std::string& message, int chipRate, double strength, int threads,
-  int channelCode, swm::Method method = swm::Method::SpectralWatermark)
+  int channelCode, swm::Method method)
 {
   const auto start = Clock::now();
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
@@ -75,6 +56,37 @@ Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatch
   return result;
 }
 
+Distortion measure(vtkPolyData* reference, vtkPolyData* distorted, bool perceptual, int threads,
+  double samplesPerTriangle)
+{
+  auto filter = vtkSmartPointer<vtkMeshDistortion>::New();
+  filter->SetReferenceData(reference);
+  filter->SetDistortedData(distorted);
+  filter->SetComputeMSDM2(perceptual);
+  filter->SetSamplesPerTriangle(samplesPerTriangle);
+  filter->SetNumberOfThreads(threads);
+  update(filter);
+  Distortion d;
+  d.mrms = field(filter->GetOutput(), "MRMS");
+  if (perceptual)
+  {
+    d.msdm2 = field(filter->GetOutput(), "MSDM2");
+  }
+  return d;
+}
+
+namespace
+{
+
+/// A 64-bit message drawn from the seed, as 0x and 16 hexadecimal digits.
+std::string randomMessage(int seed)
+{
+  std::mt19937_64 random(0x5eed0000u + static_cast<unsigned>(seed));
+  char text[19];
+  std::snprintf(text, sizeof(text), "0x%016llx", static_cast<unsigned long long>(random()));
+  return text;
+}
+
 /// The input's points moved `scale` times as far as in `moved`: since the embedding is linear
 /// in its strength, this is the watermark at `scale` times the strength.
 vtkSmartPointer<vtkPolyData> scaledDisplacement(
@@ -95,31 +107,6 @@ vtkSmartPointer<vtkPolyData> scaledDisplacement(
   result->ShallowCopy(moved);
   result->SetPoints(points);
   return result;
-}
-
-struct Distortion
-{
-  double mrms = 0.0;
-  double msdm2 = std::nan("");
-};
-
-Distortion measure(vtkPolyData* reference, vtkPolyData* distorted, bool perceptual, int threads,
-  double samplesPerTriangle = 10.0)
-{
-  auto filter = vtkSmartPointer<vtkMeshDistortion>::New();
-  filter->SetReferenceData(reference);
-  filter->SetDistortedData(distorted);
-  filter->SetComputeMSDM2(perceptual);
-  filter->SetSamplesPerTriangle(samplesPerTriangle);
-  filter->SetNumberOfThreads(threads);
-  update(filter);
-  Distortion d;
-  d.mrms = field(filter->GetOutput(), "MRMS");
-  if (perceptual)
-  {
-    d.msdm2 = field(filter->GetOutput(), "MSDM2");
-  }
-  return d;
 }
 
 /// A bundled mesh of the grid.
@@ -197,7 +184,7 @@ double calibrate(const Model& m, const std::string& protocol, int threads, int c
 
 Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
   vtkSpectralWatermarkExtract* extract, const std::string& expected, int threads,
-  bool alignPerPatch)
+  const AlignmentChoice& alignment)
 {
   Extraction result;
   const auto start = Clock::now();
@@ -206,10 +193,18 @@ Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
     auto align = vtkSmartPointer<vtkMeshAlignPowell>::New();
     align->SetSuspectData(suspect);
     align->SetReferenceData(reference);
-    align->SetAlignPerPatch(alignPerPatch);
+    align->SetAlignPerPatch(alignment.perPatch);
+    if (alignment.initialTransform)
+    {
+      align->SetCoarseMode(vtkMeshAlignPowell::INITIAL);
+      align->SetInitialTransform(alignment.initialTransform->data());
+    }
     align->SetNumberOfThreads(threads);
     update(align);
     vtkSmartPointer<vtkPolyData> sampled = align->GetOutput();
+    result.alignmentError = field(sampled, "AlignmentError");
+    result.equation9Error = field(sampled, "AlignmentEquation9Error");
+    result.equation9HitFraction = field(sampled, "AlignmentEquation9HitFraction");
     if (!vtkConnectivityResample::HasSameCells(reference, sampled))
     {
       auto resample = vtkSmartPointer<vtkConnectivityResample>::New();
@@ -252,121 +247,6 @@ Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
   }
   result.seconds = since(start);
   return result;
-}
-
-namespace
-{
-
-/// Simplification to about `vertices` vertices of `mesh`.
-AttackStep simplifyTo(vtkPolyData* mesh, double vertices)
-{
-  const double ratio = 1.0 - vertices / static_cast<double>(mesh->GetNumberOfPoints());
-  return { "simplify", { { "ratio", exactText(ratio) } } };
-}
-
-const AttackStep Similarity{ "similarity", {} };
-
-/// The paper's cases keep the paper's chip rates, of which 2 is too few for the convolutional
-/// code: under both methods they repeat each bit, as the paper does.
-constexpr int PaperChannelCode = vtkSpectralWatermarkEmbed::CHANNEL_CODE_REPETITION;
-
-/// Runs the paper's cases one after another, printing each.
-class PaperRun
-{
-public:
-  PaperRun(const Settings& settings, swm::Method method)
-    : Threads(settings.threads)
-    , Method(method)
-  {
-  }
-
-  void run(const std::string& name, vtkPolyData* reference, vtkPolyData* suspect,
-    const std::string& key, const std::string& message, bool perPatch = false)
-  {
-    auto extract = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
-    extract->SetKey(key.c_str());
-    PaperCase c;
-    c.name = name;
-    c.method = swm::methodName(this->Method);
-    c.vertices = suspect->GetNumberOfPoints();
-    c.found = extractWatermark(reference, suspect, extract, message, this->Threads, perPatch);
-    std::printf("  %-60s %2d of %d bits wrong (%.1f s)%s%s\n", name.c_str(), c.found.bitErrors,
-      c.found.bits, c.found.seconds, c.found.error.empty() ? "" : ": ", c.found.error.c_str());
-    this->Cases.push_back(c);
-  }
-
-  /// The horse, 5 patches of 7000, 32 bits, chip rate 10, beta 0.001 (the paper's Fig. 6).
-  void horse(const std::string& file)
-  {
-    std::printf("the paper's horse: 5 patches of 7000, 32 bits, chip rate 10, beta 0.001 (%s)\n",
-      swm::methodName(this->Method).c_str());
-    vtkSmartPointer<vtkPolyData> horse = readMesh(file);
-    const Watermarked h = embed(horse, 7000, 0, "horse key", "0xdeadbeef", 10, 0.001, this->Threads,
-      PaperChannelCode, this->Method);
-    const auto attacked = [&](std::vector<AttackStep> steps, int seed)
-    { return applyAttack(h.mesh, steps, seed); };
-    this->run("horse simplified to 8000 vertices", h.reference,
-      attacked({ simplifyTo(horse, 8000) }, 1), "horse key", "0xdeadbeef");
-    this->run("horse simplified to 2000 vertices", h.reference,
-      attacked({ simplifyTo(horse, 2000) }, 1), "horse key", "0xdeadbeef");
-    this->run("horse simplified to 8000, similarity transform", h.reference,
-      attacked({ simplifyTo(horse, 8000), Similarity }, 2), "horse key", "0xdeadbeef");
-    this->run("horse simplified to 30000, 30% cropped, similarity transform", h.reference,
-      attacked({ simplifyTo(horse, 30000), { "crop", { { "fraction", "0.3" } } }, Similarity }, 3),
-      "horse key", "0xdeadbeef");
-    this->run("horse after one Loop subdivision", h.reference,
-      attacked({ { "subdivide", { { "scheme", "loop" } } } }, 1), "horse key", "0xdeadbeef");
-  }
-
-  /// The bunny at 13,990 vertices, 34 patches of 310, 32 bits, chip rate 2, beta 0.002 (Fig. 7).
-  void bunny(const std::string& data)
-  {
-    std::printf("the paper's bunny: 13,990 vertices, 34 patches of 310, 32 bits, chip rate 2, "
-                "beta 0.002 (%s)\n",
-      swm::methodName(this->Method).c_str());
-    vtkSmartPointer<vtkPolyData> full =
-      readMesh((std::filesystem::path(data) / "bunny_closed_34835v.off").string());
-    vtkSmartPointer<vtkPolyData> bunny = applyAttack(full, { simplifyTo(full, 13990) }, 1);
-    const Watermarked b = embed(bunny, 310, 34, "bunny key", "0x5ca1ab1e", 2, 0.002, this->Threads,
-      PaperChannelCode, this->Method);
-    this->run("bunny simplified to 4990 vertices", b.reference,
-      applyAttack(b.mesh, { simplifyTo(bunny, 4990) }, 1), "bunny key", "0x5ca1ab1e");
-    vtkSmartPointer<vtkPolyData> cropped = applyAttack(
-      b.mesh, { simplifyTo(bunny, 5990), Similarity, { "crop", { { "fraction", "0.25" } } } }, 4);
-    this->run("bunny simplified to 5990, similarity transform, 25% cropped", b.reference, cropped,
-      "bunny key", "0x5ca1ab1e");
-    this->run(
-      "the same, aligned patch by patch", b.reference, cropped, "bunny key", "0x5ca1ab1e", true);
-  }
-
-  std::vector<PaperCase> Cases;
-
-private:
-  const int Threads;
-  const swm::Method Method;
-};
-
-} // namespace
-
-std::vector<PaperCase> runPaperCases(const Settings& settings)
-{
-  std::vector<PaperCase> cases;
-  for (const swm::Method method : { swm::Method::SpectralWatermark, swm::Method::Ohbuchi2002 })
-  {
-    PaperRun paper(settings, method);
-    if (settings.horse.empty())
-    {
-      std::printf("the paper's horse: left out (not bundled, since its terms of use are unknown; "
-                  "--horse FILE runs it)\n");
-    }
-    else
-    {
-      paper.horse(settings.horse);
-    }
-    paper.bunny(settings.data);
-    cases.insert(cases.end(), paper.Cases.begin(), paper.Cases.end());
-  }
-  return cases;
 }
 
 const std::vector<std::pair<std::string, std::string>>& gridModels()

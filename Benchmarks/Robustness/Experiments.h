@@ -9,10 +9,13 @@
 #include "Robustness.h"
 #include "swmAttackTable.h"
 
+#include "swm/Method.h"
+
 #include "vtkSmartPointer.h"
 
 #include "swmJson.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -20,6 +23,11 @@
 
 class vtkPolyData;
 class vtkSpectralWatermarkExtract;
+
+namespace swm
+{
+class SpectrumSolver;
+}
 
 namespace swmbench
 {
@@ -51,6 +59,29 @@ std::vector<GridAttack> selectedAttacks(const Settings& settings);
 vtkSmartPointer<vtkPolyData> applyAttack(
   vtkPolyData* mesh, const std::vector<AttackStep>& steps, int seed);
 
+/// A watermarked mesh, its reference, and how long the embedding took.
+struct Watermarked
+{
+  vtkSmartPointer<vtkPolyData> mesh;
+  vtkSmartPointer<vtkPolyData> reference;
+  double seconds = 0.0;
+};
+
+/// Patches, then the embedding, as `spectral-watermark embed` runs them; PatchSize and ChipRate
+/// 0 choose them from the mesh. Throws CommandError on failure.
+Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatches,
+  const std::string& key, const std::string& message, int chipRate, double strength, int threads,
+  int channelCode, swm::Method method = swm::Method::SpectralWatermark);
+
+/// The distortion of a mesh against its original (vtkMeshDistortion).
+struct Distortion
+{
+  double mrms = 0.0;
+  double msdm2 = std::nan(""); ///< only when asked for
+};
+Distortion measure(vtkPolyData* reference, vtkPolyData* distorted, bool perceptual, int threads,
+  double samplesPerTriangle = 10.0);
+
 /// What the align -> resample -> extract pipeline of `spectral-watermark extract` found.
 struct Extraction
 {
@@ -70,25 +101,91 @@ struct Extraction
   double capacityBits = std::nan("");
   std::vector<double> partGain;
   ///@}
+  ///@{
+  /// The alignment's fit (vtkMeshAlignPowell's fields): its own error, and the paper's eq. 9
+  /// error over the rays that hit, with the share that hit; NaN where the pipeline failed first.
+  double alignmentError = std::nan("");
+  double equation9Error = std::nan("");
+  double equation9HitFraction = std::nan("");
+  ///@}
   double seconds = 0.0;
   std::string error; ///< the pipeline failed; the bits count as lost
+};
+
+/// How extractWatermark() aligns: by default as `spectral-watermark extract` does.
+struct AlignmentChoice
+{
+  bool perPatch = false;
+  /// Start the fine step from this suspect-to-reference transform (CoarseMode INITIAL, the
+  /// paper's manual coarse alignment) rather than from the moments.
+  const std::array<double, 16>* initialTransform = nullptr;
 };
 
 /// Reuse `extract` across suspects of one reference: it keeps the reference's spectra.
 Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
   vtkSpectralWatermarkExtract* extract, const std::string& expected, int threads,
-  bool alignPerPatch = false);
+  const AlignmentChoice& alignment = {});
 
 /// A case of the paper's section 3 (its experiments), reproduced.
 struct PaperCase
 {
+  std::string figure; ///< the paper's figure it reproduces, or where it goes beyond the paper
   std::string name;
   std::string method;     ///< swm::methodName() of the method embedded and read with
   long long vertices = 0; ///< of the suspect
   Extraction found;
+  std::string paperResult; ///< what the paper reports for the case, where this project has it
 };
-/// Every case twice: with our method and with the paper's (swm::Method::Ohbuchi2002).
-std::vector<PaperCase> runPaperCases(const Settings& settings);
+
+/// One eigen-solve of the paper's Table 1 or Table 2, or of its Fig. 5 domain, on this machine
+/// at one thread (the paper's machine had one CPU).
+struct SpectrumTiming
+{
+  std::string table;      ///< "Table 1", "Table 2" or "Fig. 5"
+  std::string mesh;       ///< how the matrix's mesh was made
+  long long vertices = 0; ///< the matrix's rows
+  long long pairs = 0;
+  std::string solver; ///< swm::SpectrumSolver::name()
+  double seconds = 0.0;
+  double residual = 0.0;              ///< max ||K v - lambda v|| / ||K|| over the pairs
+  double paperSeconds = std::nan(""); ///< the paper's time on its machine, where it is known
+};
+
+/// The paper's Fig. 5: one domain of the simplified horse, watermarked at one strength and read
+/// back untouched.
+struct DomainEmbedding
+{
+  std::string method;
+  double strength = 0.0;
+  long long vertices = 0;
+  long long patches = 0;
+  int chipRate = 0;
+  double mrms = 0.0;
+  double msdm2 = 0.0;
+  double embedSeconds = 0.0;
+  Extraction found;
+};
+
+/// Everything the paper's part found.
+struct PaperResults
+{
+  std::vector<PaperCase> cases;
+  std::vector<SpectrumTiming> spectra;
+  std::vector<DomainEmbedding> domain;
+};
+
+/// The paper's experiments: every case and Fig. 5 twice, with our method and with the paper's
+/// (swm::Method::Ohbuchi2002), and the eigen-solve times of its Tables 1 and 2.
+PaperResults runPaper(const Settings& settings);
+
+/// The eigen-solves of the paper's Tables 1 and 2 on the bundled bunny simplified to the
+/// paper's sizes (only the smallest under --quick).
+std::vector<SpectrumTiming> runPaperSpectra(const Settings& settings);
+
+/// The eigen-solve of the `pairs` lowest pairs (at most all but one) of the Kirchhoff matrix of
+/// `mesh`'s largest connected component by `solver`, timed and printed.
+SpectrumTiming timeSpectrum(const std::string& table, const std::string& meshName,
+  vtkPolyData* mesh, long long pairs, const swm::SpectrumSolver& solver);
 
 /// One attack of one seed of one protocol on one model.
 struct Trial

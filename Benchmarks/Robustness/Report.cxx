@@ -120,21 +120,11 @@ std::string slug(const std::string& text)
   return s;
 }
 
-void write(const fs::path& path, const std::string& text)
-{
-  std::ofstream stream(path);
-  stream << text;
-  if (!stream)
-  {
-    throw CommandError("cannot write " + path.string());
-  }
-}
-
 /// Everything the report is made of, and the summary it gives summary.json.
 struct ReportData
 {
   const Settings& settings;
-  const std::vector<PaperCase>& paper;
+  const PaperResults& paper;
   const GridResults& grid;
   const nlohmann::json& timing;
   const std::vector<NullTrial>& null;
@@ -142,7 +132,7 @@ struct ReportData
   nlohmann::json summary;
 };
 
-// The CSV files: the raw trials, the aggregated rows, the embeddings and the paper's cases.
+// The CSV files: the raw trials, the aggregated rows, the embeddings and the unmarked meshes.
 
 ReportTable trialsTable(const ReportData& d)
 {
@@ -204,19 +194,6 @@ ReportTable embeddingsTable(const ReportData& d)
       number(e.strength), number(mean(e.mrms)), number(largest), number(mean(e.msdm2)),
       number(median(e.embedSeconds), "%.2f"), number(median(e.coldExtractSeconds), "%.2f"),
       number(median(e.warmExtractSeconds), "%.2f") });
-  }
-  return table;
-}
-
-ReportTable paperTable(const ReportData& d)
-{
-  ReportTable table({ { "case" }, { "method" }, { "suspect_vertices" }, { "bits" },
-    { "bit_errors" }, { "detected" }, { "seconds" }, { "error" } });
-  for (const PaperCase& c : d.paper)
-  {
-    table.addRow({ c.name, c.method, std::to_string(c.vertices), std::to_string(c.found.bits),
-      std::to_string(c.found.bitErrors), c.found.detected ? "1" : "0",
-      number(c.found.seconds, "%.2f"), c.found.error });
   }
   return table;
 }
@@ -305,31 +282,9 @@ void writeIntroduction(std::ostream& md, const Settings& settings)
 void writeSummary(std::ostream& md, ReportData& d)
 {
   md << "## Summary\n\n";
-  if (!d.paper.empty())
+  if (!d.paper.cases.empty())
   {
-    // Ours under the plain keys; the paper's method under keys suffixed with its name.
-    for (const swm::Method method : { swm::Method::SpectralWatermark, swm::Method::Ohbuchi2002 })
-    {
-      const std::string name = swm::methodName(method);
-      const std::string suffix = method == swm::Method::SpectralWatermark ? "" : "_" + name;
-      int cases = 0;
-      int clean = 0;
-      int lost = 0;
-      for (const PaperCase& c : d.paper)
-      {
-        if (c.method == name)
-        {
-          ++cases;
-          clean += c.found.bitErrors == 0 ? 1 : 0;
-          lost += c.found.bitErrors;
-        }
-      }
-      md << "- The paper's experiments with the method " << name << ": " << clean << " of " << cases
-         << " cases read with no bit error.\n";
-      d.summary["paper_cases" + suffix] = cases;
-      d.summary["paper_cases_clean" + suffix] = clean;
-      d.summary["paper_bits_lost" + suffix] = lost;
-    }
+    md << paperSummary(d.paper, d.summary);
   }
   if (!d.null.empty())
   {
@@ -421,21 +376,13 @@ void writeFailures(std::ostream& md, const ReportData& d)
 
 void writePaperCases(std::ostream& md, const ReportData& d)
 {
-  if (d.paper.empty())
+  if (d.paper.cases.empty())
   {
     return;
   }
-  md << "## The paper's experiments (Ohbuchi et al. 2002, section 3)\n\n";
-  ReportTable table({ { "case" }, { "method" }, { "suspect vertices", Align::Right },
-    { "bit errors", Align::Right }, { "detected" }, { "seconds", Align::Right } });
-  for (const PaperCase& c : d.paper)
-  {
-    table.addRow({ c.name, c.method, std::to_string(c.vertices),
-      std::to_string(c.found.bitErrors) + " of " + std::to_string(c.found.bits) +
-        (c.found.error.empty() ? "" : " (" + c.found.error + ")"),
-      c.found.detected ? "yes" : "no", number(c.found.seconds, "%.1f") });
-  }
-  md << table.markdown() << "\n";
+  md << "## The paper's experiments (Ohbuchi et al. 2002, section 3)\n\n"
+     << "Case by case, with both methods, beside the paper's own figures, and its eigen-solve "
+        "times: [paper.md](paper.md), made by the same run.\n\n";
 }
 
 /// The unmarked meshes per model: detections, verified messages, and how often the stated
@@ -669,6 +616,14 @@ void drawPlots(const Settings& settings)
 
 void writeReport(const Settings& settings, const BenchmarkResults& results)
 {
+  if (settings.paper)
+  {
+    writePaperReport(settings, results.paper);
+  }
+  if (!(settings.grid || settings.null || settings.timing))
+  {
+    return;
+  }
   ReportData d{ settings, results.paper, results.grid, results.timing, results.null,
     aggregate(results.grid), {} };
   d.summary["command"] = settings.commandLine;
@@ -678,16 +633,15 @@ void writeReport(const Settings& settings, const BenchmarkResults& results)
   const std::string report = markdownReport(d);
 
   const fs::path out(settings.out);
-  write(out / "trials.csv", trialsTable(d).csv());
-  write(out / "results.csv", resultsTable(d).csv());
-  write(out / "embeddings.csv", embeddingsTable(d).csv());
-  write(out / "paper.csv", paperTable(d).csv());
-  write(out / "null.csv", nullTable(d).csv());
-  write(out / "benchmark.md", report);
-  write(out / "summary.json", d.summary.dump(2) + "\n");
+  writeText(out / "trials.csv", trialsTable(d).csv());
+  writeText(out / "results.csv", resultsTable(d).csv());
+  writeText(out / "embeddings.csv", embeddingsTable(d).csv());
+  writeText(out / "null.csv", nullTable(d).csv());
+  writeText(out / "benchmark.md", report);
+  writeText(out / "summary.json", d.summary.dump(2) + "\n");
   if (!results.timing.is_null())
   {
-    write(out / "timing.json", results.timing.dump(2) + "\n");
+    writeText(out / "timing.json", results.timing.dump(2) + "\n");
   }
   if (!d.rows.empty())
   {

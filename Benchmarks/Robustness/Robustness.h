@@ -59,10 +59,15 @@ const std::vector<std::pair<std::string, std::string>>& gridModels();
 /// The files runBenchmark() writes into Settings::out.
 const std::vector<std::string>& reportFiles();
 
-/// Runs the parts asked for and writes the report; returns the bits the paper's experiments
-/// lost with our method (they must lose none; those the paper's own method loses are reported).
-/// Throws CommandError when it cannot go on.
+/// Runs the parts asked for and writes the report; returns shortfall() of the paper's
+/// experiments. Throws CommandError when it cannot go on.
 int runBenchmark(const Settings& settings);
+
+struct PaperResults;
+/// The bits of the paper's experiments that our method lost beyond what the paper's own method,
+/// run here on the same suspects' attacks, lost case by case: our floor, which must be 0. (The
+/// paper's own outcomes were measured with its remesher, MeshToSS, which is not available.)
+int shortfall(const PaperResults& paper);
 
 } // namespace swmbench
 

@@ -137,22 +137,7 @@ swm::SparseMatrix benchmarkMatrix(const Options& options)
     std::sort(domain.begin(), domain.end());
     return swm::kirchhoffMatrix(graph, domain);
   }
-  swm::Index components = 0;
-  const std::vector<swm::Index> label = graph.componentLabels(&components);
-  std::vector<swm::Index> size(components, 0);
-  for (const swm::Index l : label)
-  {
-    ++size[l];
-  }
-  const swm::Index largest = std::max_element(size.begin(), size.end()) - size.begin();
-  for (swm::Index v = 0; v < graph.numberOfVertices(); ++v)
-  {
-    if (label[v] == largest)
-    {
-      domain.push_back(v);
-    }
-  }
-  return swm::kirchhoffMatrix(graph, domain);
+  return swm::kirchhoffMatrix(graph, graph.largestComponent());
 }
 
 /// The median time of `repeats` solves, each run kept in `runs`; the last result in `result`.

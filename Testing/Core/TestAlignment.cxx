@@ -267,6 +267,61 @@ TEST(Alignment, Equation9MatchesAHandComputedValue)
     1.01 * sum / 2.0 / diagonal);
 }
 
+TEST(Alignment, EveryFitReportsTheEquation9ErrorOverTheRaysThatHit)
+{
+  // The square of the hand-computed case, lifted by 0.01: the fit puts it back, and every ray
+  // of the two triangles hits.
+  swm::SurfaceMesh reference;
+  reference.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+  reference.polygons.add({ 0, 1, 2 });
+  reference.polygons.add({ 0, 2, 3 });
+  swm::SurfaceMesh suspect = reference;
+  for (Point3& p : suspect.points)
+  {
+    p[2] = 0.01;
+  }
+  const swm::TriangleBVH referenceSurface(reference.points, reference.polygons);
+  const swm::TriangleBVH suspectSurface(suspect.points, suspect.polygons);
+  swm::AlignmentOptions options;
+  options.coarse = swm::AlignmentOptions::Coarse::None;
+  options.allowScaling = false;
+  const swm::AlignmentResult fitted =
+    swm::alignSurfaces(suspect, suspectSurface, reference, referenceSurface, {}, 0, options);
+  EXPECT_LT(fitted.equation9Error, 1e-6);
+  EXPECT_DOUBLE_EQ(fitted.equation9HitFraction, 1.0);
+
+  // The lumpy torus moved by a similarity, whole and with half of it cut away, fitted with
+  // either objective. Whole, every ray hits and the error is that of a good fit. Half, the rays
+  // of the missing half miss. Our fit stays as good; the paper's, which trims nothing and
+  // charges each miss the search radius, is pulled towards the missing half (0.0019 here).
+  const swm::SurfaceMesh torus = lumpyTorus();
+  const swm::TriangleBVH torusSurface(torus.points, torus.polygons);
+  std::vector<Index> original;
+  swm::SurfaceMesh half = halfByPlane(torus, { 0.9, 0.3, 0.3 }, original);
+  swm::SurfaceMesh whole = torus;
+  const Matrix4 attack = swm::randomSimilarity(5, 0.5, 2.0, 5.0);
+  half.points = swm::transformPoints(half.points, attack);
+  whole.points = swm::transformPoints(whole.points, attack);
+  const swm::TriangleBVH halfSurface(half.points, half.polygons);
+  const swm::TriangleBVH wholeSurface(whole.points, whole.polygons);
+  for (const auto objective : { swm::AlignmentOptions::Objective::TrimmedSquares,
+         swm::AlignmentOptions::Objective::Equation9 })
+  {
+    swm::AlignmentOptions fitOptions;
+    fitOptions.objective = objective;
+    const swm::AlignmentResult fit =
+      swm::alignSurfaces(whole, wholeSurface, torus, torusSurface, {}, 0, fitOptions);
+    EXPECT_LT(fit.equation9Error, 1e-4);
+    EXPECT_DOUBLE_EQ(fit.equation9HitFraction, 1.0);
+    const swm::AlignmentResult cut =
+      swm::alignSurfaces(half, halfSurface, torus, torusSurface, {}, 0, fitOptions);
+    EXPECT_GT(cut.equation9HitFraction, 0.4);
+    EXPECT_LT(cut.equation9HitFraction, 0.75);
+    const bool ours = objective == swm::AlignmentOptions::Objective::TrimmedSquares;
+    EXPECT_LT(cut.equation9Error, ours ? 1e-5 : 5e-3);
+  }
+}
+
 TEST(Alignment, Equation9RecoversASimilarityPerPatch)
 {
   const swm::SurfaceMesh reference = lumpyTorus();

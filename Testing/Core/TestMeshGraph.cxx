@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numeric>
+
 #include <cmath>
 
 using swm::Index;
@@ -88,6 +90,20 @@ TEST(MeshGraph, ComponentsAreLabelledByLowestVertex)
   EXPECT_EQ(label[24], 1);
   EXPECT_EQ(label[25], 2);
   EXPECT_EQ(graph.degree(25), 0);
+}
+
+TEST(MeshGraph, TheLargestComponentIsItsVerticesInOrder)
+{
+  // A 3 x 3 grid (9 vertices), a 4 x 4 grid (16, vertices 9 to 24) and a lone vertex.
+  swm::SurfaceMesh mesh =
+    swm::testing::disjointUnion(swm::testing::grid(3, 3), swm::testing::grid(4, 4), 10.0);
+  mesh.points.push_back({ 50, 50, 50 });
+  const std::vector<Index> largest =
+    MeshGraph::fromPolygons(mesh.points, mesh.polygons).largestComponent();
+  std::vector<Index> expected(16);
+  std::iota(expected.begin(), expected.end(), Index(9));
+  EXPECT_EQ(largest, expected);
+  EXPECT_TRUE(MeshGraph::fromPolygons({}, swm::PolygonList()).largestComponent().empty());
 }
 
 TEST(MeshGraph, IndexOutOfRangeIsAnError)

@@ -87,6 +87,8 @@ public:
     bool detected = false;
     swmtest::Extracted withWrongKey;
     double alignmentError = 0.0;
+    double equation9Error = 0.0;
+    double equation9HitFraction = 0.0;
     bool alignmentTrusted = false;
     double seconds[3] = { 0, 0, 0 };
   };
@@ -112,6 +114,8 @@ public:
     vtkFieldData* fields = align->GetOutput()->GetFieldData();
     outcome.alignmentError = fields->GetArray("AlignmentError")->GetTuple1(0);
     outcome.alignmentTrusted = fields->GetArray("AlignmentTrusted")->GetTuple1(0) == 1.0;
+    outcome.equation9Error = fields->GetArray("AlignmentEquation9Error")->GetTuple1(0);
+    outcome.equation9HitFraction = fields->GetArray("AlignmentEquation9HitFraction")->GetTuple1(0);
 
     auto resample = vtkSmartPointer<vtkConnectivityResample>::New();
     resample->SetReferenceData(this->Reference);
@@ -150,11 +154,16 @@ void expectRecovered(
   const Pipeline::Outcome& o, const std::string& name, const std::string& figure = "")
 {
   std::cout << name << ": " << o.bitErrors << " bit errors, detected " << o.detected
-            << ", alignment error " << o.alignmentError << ", align " << o.seconds[0]
+            << ", alignment error " << o.alignmentError << ", eq. 9 error " << o.equation9Error
+            << " (" << o.equation9HitFraction << " of the rays hit), align " << o.seconds[0]
             << " s, resample " << o.seconds[1] << " s, extract " << o.seconds[2] << " s\n";
   EXPECT_EQ(o.bitErrors, 0) << name;
   EXPECT_TRUE(o.detected) << name;
   EXPECT_TRUE(o.alignmentTrusted) << name;
+  // The paper's measure of the fit agrees: within 0.1% of the diagonal, over at least half of
+  // the reference (these cases keep at least 60% of its area).
+  EXPECT_LT(o.equation9Error, 1e-3) << name;
+  EXPECT_GT(o.equation9HitFraction, 0.5) << name;
   swmtest::expectNoDetection(o.withWrongKey, name + ", with a wrong key");
   if (!figure.empty())
   {

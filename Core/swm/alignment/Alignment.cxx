@@ -752,6 +752,24 @@ double inlierFraction(
     static_cast<double>(distances.size());
 }
 
+/**
+ * AlignmentResult::equation9Error and equation9HitFraction of `matrix`. A miss costs eq. 9's
+ * FineError exactly the radius, so the mean over the hits follows from its mean over all rays.
+ */
+void measureEquation9(const SurfaceMesh& reference, const AlignmentInputs& inputs,
+  const SurfaceQuery& suspectSurface, const AlignmentOptions& options, AlignmentResult& result)
+{
+  const std::vector<Ray> rays = barycentreRays(reference, inputs.referenceSoup, Equation9Rays);
+  const double radius = options.searchRadius * inputs.diagonal;
+  FineError error(rays, suspectSurface, radius, 0.0, inputs.threads, true);
+  double hitFraction = 0.0;
+  const double mean = error(result.matrix, &hitFraction);
+  result.equation9HitFraction = hitFraction;
+  result.equation9Error = hitFraction > 0.0
+    ? std::max(0.0, mean - (1.0 - hitFraction) * radius) / hitFraction / inputs.diagonal
+    : std::nan("");
+}
+
 } // namespace
 
 bool alignmentTrusted(const AlignmentResult& result)
@@ -825,6 +843,7 @@ AlignmentResult alignSurfaces(const SurfaceMesh& suspect, const SurfaceQuery& su
     fitPatches(reference, suspectSurface, inputs, referencePatchIds, numberOfPatches, options,
       result, report);
   }
+  measureEquation9(reference, inputs, suspectSurface, options, result);
   report(1.0);
   return result;
 }

@@ -72,6 +72,15 @@ struct AlignmentResult
   /// reference that the suspect can cover.
   double overlap = 0.0;
   ///@{
+  /// The fit measured as the paper measures it, whatever the objective: eq. 9's unsquared
+  /// distance from each reference triangle's barycentre, along its normal, to the plane of the
+  /// suspect triangle hit, averaged over the rays that hit and divided by the reference's
+  /// diagonal (the paper gives no cost to a miss), and the share of the rays that hit. Every
+  /// triangle casts a ray, or an evenly strided Equation9Rays of them on larger meshes.
+  double equation9Error = 0.0;
+  double equation9HitFraction = 0.0;
+  ///@}
+  ///@{
   /// With alignPerPatch: each patch's suspect-to-reference transform and error (as `error`).
   std::vector<Matrix4> patchMatrices;
   std::vector<double> patchErrors;
@@ -140,6 +149,10 @@ inline constexpr double AlignmentTrustRadius = 0.01;
 /// reference attacked, so after a right fit nearly all of it lies on the reference, whatever was
 /// cropped; a fit that put a part on the wrong part of the reference leaves much of it off.
 inline constexpr double TrustedInlierFraction = 0.9;
+
+/// The most rays of AlignmentResult::equation9Error: enough for its third digit, and a bounded
+/// cost on scans.
+inline constexpr Index Equation9Rays = 50000;
 
 /// Whether `result` can be trusted: at least TrustedInlierFraction of the suspect within
 /// AlignmentTrustRadius of the reference.

@@ -93,4 +93,29 @@ std::vector<Index> MeshGraph::componentLabels(Index* numberOfComponents) const
   return label;
 }
 
+std::vector<Index> MeshGraph::largestComponent() const
+{
+  Index count = 0;
+  const std::vector<Index> label = this->componentLabels(&count);
+  std::vector<Index> size(count, 0);
+  for (const Index l : label)
+  {
+    ++size[l];
+  }
+  std::vector<Index> vertices;
+  if (count == 0)
+  {
+    return vertices;
+  }
+  const Index largest = std::max_element(size.begin(), size.end()) - size.begin();
+  for (Index v = 0; v < static_cast<Index>(label.size()); ++v)
+  {
+    if (label[v] == largest)
+    {
+      vertices.push_back(v);
+    }
+  }
+  return vertices;
+}
+
 } // namespace swm

@@ -68,6 +68,10 @@ public:
   /// vertex id. A vertex without edges is a component of its own.
   std::vector<Index> componentLabels(Index* numberOfComponents = nullptr) const;
 
+  /// The vertices of the connected component with the most vertices (the first such by
+  /// componentLabels() on a tie), in ascending order; empty for an empty graph.
+  std::vector<Index> largestComponent() const;
+
 private:
   std::vector<Index> RowStart{ 0 };
   std::vector<Neighbour> Neighbours;

@@ -258,10 +258,27 @@ Spectrum ShiftInvertSpectrumSolver::compute(const SparseMatrix& kirchhoff, Index
   return shiftInvertEigenpairs(kirchhoff, count);
 }
 
+namespace
+{
+
+/// AutomaticSpectrumSolver's rule: dense where slicing cannot pay.
+bool wantsDense(Index n, Index count)
+{
+  return n <= 400 || 2 * count + 20 >= n;
+}
+
+} // namespace
+
+const SpectrumSolver& AutomaticSpectrumSolver::choice(Index n, Index count) const
+{
+  static const DenseSpectrumSolver dense;
+  static const SlicedSpectrumSolver sliced;
+  return wantsDense(n, count) ? static_cast<const SpectrumSolver&>(dense) : sliced;
+}
+
 Spectrum AutomaticSpectrumSolver::compute(const SparseMatrix& kirchhoff, Index count) const
 {
-  const Index n = kirchhoff.rows();
-  if (n <= 400 || 2 * count + 20 >= n)
+  if (wantsDense(kirchhoff.rows(), count))
   {
     return denseEigenpairs(kirchhoff, count);
   }

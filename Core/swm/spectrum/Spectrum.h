@@ -144,6 +144,10 @@ class AutomaticSpectrumSolver : public SpectrumSolver
 public:
   const char* name() const override { return "automatic"; }
 
+  /// The solver it uses for `count` pairs of an n-row matrix: dense when n <= 400 or the
+  /// Krylov space of 2 count + 20 vectors would reach n, spectrum slicing otherwise.
+  const SpectrumSolver& choice(Index n, Index count) const;
+
 protected:
   Spectrum compute(const SparseMatrix& kirchhoff, Index count) const override;
 };
