@@ -21,9 +21,11 @@ target_compile_options(swm_command_support PRIVATE ${swm_warning_flags})
 # The user's commands, one file each.
 add_executable(spectral-watermark
   AttackCommand.cxx
+  BatchCommand.cxx
   BenchCommand.cxx
   DemoCommand.cxx
   EmbedCommand.cxx
+  Embedding.cxx
   ExtractCommand.cxx
   MetricsCommand.cxx
   PatchesCommand.cxx
@@ -37,6 +39,7 @@ target_link_libraries(spectral-watermark
     VTK::CommonDataModel
     VTK::CommonExecutionModel
     CLI11::CLI11
+    PkgConfig::Sodium
     nlohmann_json::nlohmann_json)
 target_compile_definitions(spectral-watermark
   PRIVATE

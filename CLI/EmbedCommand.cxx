@@ -2,24 +2,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "Embedding.h"
 
 #include "vtkMeshDistortion.h"
 #include "vtkSpectralWatermarkEmbed.h"
-#include "vtkWatermarkPatchFilter.h"
 
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkNew.h"
 #include "vtkPolyData.h"
 
-#include "swm/Method.h"
 #include "swm/watermark/ChannelCode.h"
 #include "swm/watermark/KeyFile.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -37,15 +34,7 @@ struct EmbedOptions
   std::string reference;
   std::string message;
   KeyOptions key;
-  PatchOptions patches;
-  // The filter's own defaults, so that the command line states none of its own.
-  double strength = vtkNew<vtkSpectralWatermarkEmbed>()->GetStrength();
-  double targetMRMSPercent = 0.0;
-  int chipRate = vtkNew<vtkSpectralWatermarkEmbed>()->GetChipRate();
-  int bandStart = vtkNew<vtkSpectralWatermarkEmbed>()->GetBandStart();
-  std::string preset = swm::methodName(swm::Method::SpectralWatermark);
-  std::string code = defaultChannelCodeName();
-  int threads = 0;
+  EmbedSettings settings;
   bool force = false;
   bool skipMetrics = false;
 };
@@ -71,28 +60,11 @@ void runEmbed(const EmbedOptions& options)
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfPolys()));
 
-  const auto start = std::chrono::steady_clock::now();
-  auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
-  patches->SetInputData(mesh);
-  options.patches.configure(patches);
-  patches->SetMethod(presetMethod(options.preset));
-  auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
-  embed->SetInputConnection(patches->GetOutputPort());
-  embed->SetKey(key.value.c_str());
-  embed->SetMessage(options.message.c_str());
-  embed->SetStrength(options.strength);
-  embed->SetTargetMRMS(options.targetMRMSPercent / 100.0);
-  embed->SetChipRate(options.chipRate);
-  embed->SetBandStart(options.bandStart);
-  embed->SetMethod(presetMethod(options.preset));
-  embed->SetChannelCode(channelCodeProperty(options.code));
-  embed->SetNumberOfThreads(options.threads);
-  update(embed);
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Embedded embedded = embedMessage(mesh, key.value, options.message, options.settings);
+  const double seconds = embedded.seconds;
 
-  vtkPolyData* watermarked = embed->GetOutput(0);
-  vtkPolyData* reference = embed->GetOutput(1);
+  vtkPolyData* watermarked = embedded.watermarked;
+  vtkPolyData* reference = embedded.reference;
   auto* sizes = vtkIdTypeArray::SafeDownCast(reference->GetFieldData()->GetArray("PatchSizes"));
   const long long patchCount = sizes ? static_cast<long long>(sizes->GetNumberOfValues()) : 0;
   const double bits = reference->GetFieldData()->GetArray("WatermarkMessageLength")->GetTuple1(0);
@@ -128,7 +100,7 @@ void runEmbed(const EmbedOptions& options)
       : "",
     chipRate, bandStart, bandStart + bandLength - 1,
     fields->GetArray("WatermarkStrength")->GetTuple1(0), alpha,
-    options.targetMRMSPercent > 0 ? ", for the target MRMS" : "");
+    options.settings.targetMRMSPercent > 0 ? ", for the target MRMS" : "");
   const bool convolutional = fields->GetArray("WatermarkChannelCode") &&
     fields->GetArray("WatermarkChannelCode")->GetTuple1(0) ==
       vtkSpectralWatermarkEmbed::CHANNEL_CODE_CONVOLUTIONAL;
@@ -151,7 +123,7 @@ void runEmbed(const EmbedOptions& options)
     auto metrics = vtkSmartPointer<vtkMeshDistortion>::New();
     metrics->SetReferenceData(reference);
     metrics->SetDistortedData(watermarked);
-    metrics->SetNumberOfThreads(options.threads);
+    metrics->SetNumberOfThreads(options.settings.threads);
     update(metrics);
     vtkFieldData* values = metrics->GetOutput()->GetFieldData();
     std::printf("distortion: MRMS %.5f%% and Hausdorff %.5f%% of the diagonal, vertex SNR "
@@ -186,41 +158,7 @@ void addEmbedCommand(CLI::App& app)
   command->add_option("--message", options->message, "0x and hexadecimal digits, or 0b and bits")
     ->required();
   options->key.addTo(command);
-  options->patches.addTo(command);
-  CLI::Option* strength =
-    command
-      ->add_option("--strength", options->strength,
-        "Chip amplitude as a fraction of the longest bounding-box edge (the paper's beta)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command
-    ->add_option("--target-mrms", options->targetMRMSPercent,
-      "Embed at this visibility instead of --strength: the MRMS of the watermarked mesh, in "
-      "percent of the bounding-box diagonal (0.019 is the benchmark's geometric protocol), met "
-      "to 0.5% by scaling the watermark")
-    ->check(CLI::Range(1e-9, 100.0))
-    ->excludes(strength);
-  command
-    ->add_option("--chip-rate", options->chipRate,
-      "Coefficients per bit, axis and patch; 0 chooses from the smallest patch (the payload in "
-      "about the lowest 5% of its spectrum, 3 to 10 a bit)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1 << 20));
-  command->add_option("--band-start", options->bandStart, "First spectral coefficient used")
-    ->capture_default_str()
-    ->check(CLI::Range(1, 1 << 20));
-  addChannelCodeOption(command, options->code,
-    "How the payload becomes the bits the chips carry: repetition, or the rate-1/2 "
-    "convolutional code with soft Viterbi decoding over the same coefficients (chip rate 3 or "
-    "more); automatic takes the code when the band holds it; not used with --preset "
-    "ohbuchi2002");
-  addPresetOption(command, options->preset,
-    "Whose choices: spectralwatermark, or ohbuchi2002 for the paper as written (contiguous "
-    "chips, one sequence for the three axes, plain synthesis, the band from coefficient 0, both "
-    "seeds as patch centres); the reference records it");
-  command->add_option("--threads", options->threads, "Threads; 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
+  options->settings.addTo(command);
   command->add_flag("--force", options->force, "Replace OUTPUT and the reference if they exist");
   command->add_flag("--no-metrics", options->skipMetrics,
     "Skip the distortion metrics (MRMS, Hausdorff, vertex SNR, MSDM2) after embedding");

@@ -18,6 +18,7 @@ int main(int argc, char** argv)
   app.allow_extras(false);
   swmcli::addPatchesCommand(app);
   swmcli::addEmbedCommand(app);
+  swmcli::addBatchCommand(app);
   swmcli::addExtractCommand(app);
   swmcli::addAttackCommand(app);
   swmcli::addMetricsCommand(app);

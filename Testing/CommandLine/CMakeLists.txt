@@ -26,3 +26,9 @@ foreach(model IN ITEMS bunny boot human elephant spot)
       "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}" ${model})
   set_tests_properties(bench.hardest-cells.${model} PROPERTIES LABELS "bench" TIMEOUT 1500)
 endforeach()
+
+# Batch mode over a folder tree: the manifest, resumption, kills and refusals (a minute).
+add_test(NAME cli.batch
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBatch.py"
+    "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}")
+set_tests_properties(cli.batch PROPERTIES LABELS "cli" TIMEOUT 900)

@@ -1,0 +1,150 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""`spectral-watermark batch`: a folder tree of bundled meshes, with one broken file and one name
+in two folders. Checks the manifest and the files, that a rerun does nothing, that a changed or
+missing file is redone, that a file the command did not write is not replaced, and that a run
+killed at any moment and started again finishes with every file right."""
+
+import csv
+import hashlib
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def check(condition, what):
+    """An assertion that stays under python -O."""
+    if not condition:
+        raise AssertionError(what)
+
+
+program, data = sys.argv[1:]
+root = tempfile.mkdtemp(prefix="swm-batch-")
+inputs = os.path.join(root, "in")
+out = os.path.join(root, "out")
+os.makedirs(os.path.join(inputs, "small"))
+os.makedirs(os.path.join(inputs, "more", "deeper"))
+shutil.copy(os.path.join(data, "elephant_cgal_2775v.off"), os.path.join(inputs, "small", "mesh.off"))
+shutil.copy(os.path.join(data, "bunny_libigl_3485v.off"), os.path.join(inputs, "more", "mesh.off"))
+shutil.copy(os.path.join(data, "spot_triangulated.obj"), os.path.join(inputs, "more", "deeper", "spot.obj"))
+with open(os.path.join(inputs, "more", "broken.ply"), "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex 3\nend_header\n0 0\n")
+with open(os.path.join(inputs, "notes.txt"), "w") as f:
+    f.write("not a mesh: not read\n")
+good = ["more/deeper/spot.obj", "more/mesh.off", "small/mesh.off"]
+
+
+def batch(*options):
+    return subprocess.run([program, "batch", inputs, out, "--key", "batch key", *options],
+                          text=True, capture_output=True, timeout=600)
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def manifest():
+    with open(os.path.join(out, "manifest.json")) as f:
+        return {entry["input"]: entry for entry in json.load(f)["files"]}
+
+
+def check_complete(messages):
+    """Every good file is ok, its hashes are its files', and its message reads back."""
+    entries = manifest()
+    check(sorted(entries) == sorted(good + ["more/broken.ply"]), sorted(entries))
+    broken = entries["more/broken.ply"]
+    check(broken["status"] == "failed" and broken["error"] != "", broken)
+    for name in good:
+        e = entries[name]
+        check(e["status"] == "ok" and e["error"] == "" and e["message"] == messages[name], e)
+        check(e["output"] == "published/" + name and e["reference"] == "references/" + name + ".vtp", e)
+        check(e["input_sha256"] == sha256(os.path.join(inputs, name)), e)
+        check(e["output_sha256"] == sha256(os.path.join(out, e["output"])), e)
+        check(e["reference_sha256"] == sha256(os.path.join(out, e["reference"])), e)
+        check(0.0 < e["mrms"] < 0.001 and e["seconds"] > 0.0, e)
+        read = subprocess.run([program, "extract", os.path.join(out, e["output"]), "--reference",
+                               os.path.join(out, e["reference"]), "--key", "batch key",
+                               "--expect", messages[name], "--json"],
+                              text=True, capture_output=True)
+        check(read.returncode == 0, read.stderr)
+        found = json.loads(read.stdout)
+        check(found["bit_errors"] == 0 and found["detected"], (name, found))
+    return entries
+
+
+# The first run: the broken file fails alone, and the command says so.
+first = batch("--message", "0xc0ffee")
+print(first.stdout, first.stderr)
+check(first.returncode == 1 and "1 of 4 meshes failed" in first.stderr, first.stderr)
+same = {name: "0xc0ffee" for name in good}
+entries = check_complete(same)
+check("broken.ply" in entries["more/broken.ply"]["error"], entries["more/broken.ply"])
+
+# A rerun does nothing: every good file is skipped and left as it was.
+times = {name: os.stat(os.path.join(out, "published", name)).st_mtime_ns for name in good}
+again = batch("--message", "0xc0ffee")
+check(again.stdout.count("already watermarked, unchanged") == 3, again.stdout)
+check(all(os.stat(os.path.join(out, "published", n)).st_mtime_ns == t for n, t in times.items()),
+      "a rerun rewrote a finished file")
+
+# A changed input and a missing output are redone; nothing else is.
+shutil.copy(os.path.join(data, "elephant_cgal_2775v.off"), os.path.join(inputs, "more", "mesh.off"))
+os.remove(os.path.join(out, "published", "more", "deeper", "spot.obj"))
+redo = batch("--message", "0xc0ffee")
+check(redo.stdout.count("already watermarked, unchanged") == 1, redo.stdout)
+check(redo.stdout.count(": watermarked, MRMS") == 2, redo.stdout)
+check_complete(same)
+
+# A file there that the command did not write is not replaced without --force.
+os.remove(os.path.join(out, "manifest.json"))
+kept = batch("--message", "0xc0ffee")
+check(kept.returncode == 1 and "does not say that this command wrote it" in kept.stdout, kept.stdout)
+forced = batch("--message", "0xc0ffee", "--force")
+check(forced.returncode == 1 and forced.stdout.count(": watermarked, MRMS") == 3, forced.stdout)
+
+# A message per file from a CSV file; a file it leaves out fails, and one it names that is not
+# there is refused up front.
+messages_file = os.path.join(root, "messages.csv")
+per_file = {"small/mesh.off": "0x1234", "more/mesh.off": "0xabcdef", "more/deeper/spot.obj": "0x0f0f"}
+with open(messages_file, "w", newline="") as f:
+    writer = csv.writer(f)
+    writer.writerow(["input", "message"])
+    for name, message in per_file.items():
+        writer.writerow([name, message])
+each = batch("--messages", messages_file)
+check(each.returncode == 1 and each.stdout.count(": watermarked, MRMS") == 3, each.stdout)
+check("no message for it in" in manifest()["more/broken.ply"]["error"], manifest())
+check_complete(per_file)
+with open(messages_file, "a") as f:
+    f.write("small/absent.off,0x1\n")
+absent = batch("--messages", messages_file)
+check(absent.returncode == 1 and "small/absent.off, which is not a mesh" in absent.stderr,
+      absent.stderr)
+with open(messages_file, "w") as f:
+    f.write("input,message\n")
+    f.writelines("%s,%s\n" % item for item in per_file.items())
+
+# Killed at moments spread over a run, then started again: every file ends right.
+for delay in (0.3, 0.9, 1.5):
+    shutil.rmtree(out)
+    run = subprocess.Popen([program, "batch", inputs, out, "--key", "batch key", "--messages",
+                            messages_file], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(delay)
+    run.send_signal(signal.SIGKILL)
+    run.wait()
+    resumed = batch("--messages", messages_file)
+    check(resumed.returncode == 1 and "1 of 4 meshes failed" in resumed.stderr,
+          (delay, resumed.stdout, resumed.stderr))
+    check_complete(per_file)
+
+# Folders inside each other are refused.
+inside = subprocess.run([program, "batch", inputs, os.path.join(inputs, "out"), "--key", "k",
+                         "--message", "0x1"], text=True, capture_output=True)
+check(inside.returncode == 1 and "must not lie inside each other" in inside.stderr, inside.stderr)
+print("batch: manifest, files, resumption, kills and refusals are right")
