@@ -70,7 +70,9 @@ endif ()
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms
   FiltersCore FiltersGeneral FiltersModeling
-  FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
+  FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser
+  # `batch` spreads its files over MPI ranks where VTK has MPI (ParaView's does).
+  OPTIONAL_COMPONENTS ParallelMPI)
 message(STATUS "Building against VTK ${VTK_VERSION}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

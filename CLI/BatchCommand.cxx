@@ -14,14 +14,25 @@
 #include <CLI/CLI.hpp>
 #include <sodium.h>
 
+#ifdef SWM_HAVE_MPI
+#include "vtkMPICommunicator.h"
+#include "vtkMPIController.h"
+#include "vtkMultiProcessStream.h"
+#include "vtkNew.h"
+
+#include <mpi.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <thread>
 
 namespace swmcli
 {
@@ -253,7 +264,7 @@ void checkReplaceable(const Entry& e, const fs::path& out, bool force, const Ent
 }
 
 /// Watermarks one file into `e` (whose paths are set); a failure is recorded, not thrown.
-void watermark(Entry& e, const fs::path& in, const fs::path& out, const std::string& key,
+void watermarkFile(Entry& e, const fs::path& in, const fs::path& out, const std::string& key,
   const BatchOptions& options)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -301,101 +312,366 @@ void checkFolders(const fs::path& in, const fs::path& out)
   }
 }
 
-void runBatch(const BatchOptions& options)
+/// One run of the command: what it found to do, and the manifest it keeps.
+class BatchRun
 {
-  const fs::path in(options.inputDir);
-  const fs::path out(options.outputDir);
-  checkFolders(in, out);
-  if (options.message.empty() == options.messagesFile.empty())
+public:
+  BatchRun(const BatchOptions& options, const std::string& key)
+    : Options(options)
+    , Key(key)
+    , In(options.inputDir)
+    , Out(options.outputDir)
+    , ManifestPath(fs::path(options.outputDir) / "manifest.json")
   {
-    throw CommandError("give either --message or --messages");
-  }
-  swm::SecretKey key; // wiped on every way out of the command
-  options.key.resolve(key);
-  std::map<std::string, std::string> messages;
-  if (!options.messagesFile.empty())
-  {
-    messages = readMessages(options.messagesFile);
-  }
-  else
-  {
-    swm::parseMessage(options.message);
-  }
-  const std::vector<std::string> inputs = findMeshes(in);
-  for (const auto& [input, message] : messages)
-  {
-    if (!std::binary_search(inputs.begin(), inputs.end(), input))
+    checkFolders(this->In, this->Out);
+    if (options.message.empty() == options.messagesFile.empty())
     {
-      throw CommandError(
-        options.messagesFile + " names " + input + ", which is not a mesh of " + options.inputDir);
+      throw CommandError("give either --message or --messages");
     }
-  }
-  fs::create_directories(out);
-  const fs::path manifestPath = out / "manifest.json";
-  const std::map<std::string, Entry> previous = readManifest(manifestPath);
-  std::map<std::string, Entry> entries;
-  int done = 0;
-  int skipped = 0;
-  int failed = 0;
-  for (const std::string& input : inputs)
-  {
-    Entry e;
-    e.input = input;
-    e.output = "published/" + input;
-    e.reference = "references/" + input + ".vtp";
-    const auto message = messages.find(input);
-    e.message = options.message.empty()
-      ? (message != messages.end() ? message->second : std::string())
-      : options.message;
-    const auto before = previous.find(input);
-    const Entry* last = before != previous.end() ? &before->second : nullptr;
-    if (last && stillComplete(*last, in, out, e.message))
+    if (!options.messagesFile.empty())
     {
-      entries[input] = *last;
-      ++skipped;
-      std::printf("%s: already watermarked, unchanged\n", input.c_str());
-      continue;
+      this->Messages = readMessages(options.messagesFile);
     }
+    else
+    {
+      swm::parseMessage(options.message);
+    }
+    this->Inputs = findMeshes(this->In);
+    for (const auto& [input, message] : this->Messages)
+    {
+      if (!std::binary_search(this->Inputs.begin(), this->Inputs.end(), input))
+      {
+        throw CommandError(options.messagesFile + " names " + input + ", which is not a mesh of " +
+          options.inputDir);
+      }
+    }
+    this->Previous = readManifest(this->ManifestPath);
+  }
+
+  /// The inputs still to do, largest first (the first to start are the longest), after
+  /// recording those a previous run finished.
+  std::vector<Entry> pending()
+  {
+    std::vector<std::pair<std::uintmax_t, Entry>> sized;
+    for (const std::string& input : this->Inputs)
+    {
+      Entry e;
+      e.input = input;
+      e.output = "published/" + input;
+      e.reference = "references/" + input + ".vtp";
+      const auto message = this->Messages.find(input);
+      e.message = !this->Options.message.empty() ? this->Options.message
+        : message != this->Messages.end()        ? message->second
+                                                 : std::string();
+      const Entry* last = this->previous(input);
+      if (last && stillComplete(*last, this->In, this->Out, e.message))
+      {
+        this->Entries[input] = *last;
+        ++this->Skipped;
+        std::printf("%s: already watermarked, unchanged\n", input.c_str());
+        continue;
+      }
+      std::error_code status;
+      sized.emplace_back(fs::file_size(this->In / input, status), e);
+    }
+    std::stable_sort(
+      sized.begin(), sized.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<Entry> entries;
+    for (auto& [size, e] : sized)
+    {
+      entries.push_back(std::move(e));
+    }
+    return entries;
+  }
+
+  /// Whether `e` may be watermarked now; if so, the manifest says first that its files are
+  /// being written, so that a run killed while writing them lets the next replace them.
+  bool start(Entry& e)
+  {
     e.status = "failed";
     try
     {
       if (e.message.empty())
       {
-        throw CommandError("no message for it in " + options.messagesFile);
+        throw CommandError("no message for it in " + this->Options.messagesFile);
       }
-      checkReplaceable(e, out, options.force, last);
-      // Said before the files are written: a run killed while writing them lets the next
-      // replace them.
-      Entry writing = e;
-      writing.status = Writing;
-      entries[input] = writing;
-      writeManifest(manifestPath, in, entries);
-      watermark(e, in, out, key.value, options);
+      checkReplaceable(e, this->Out, this->Options.force, this->previous(e.input));
     }
     catch (const CommandError& error)
     {
       e.error = error.what();
+      this->record(e, 0);
+      return false;
     }
-    (e.status == "ok" ? done : failed) += 1;
+    Entry writing = e;
+    writing.status = Writing;
+    this->Entries[e.input] = writing;
+    writeManifest(this->ManifestPath, this->In, this->Entries);
+    return true;
+  }
+
+  void watermark(Entry& e) const
+  {
+    watermarkFile(e, this->In, this->Out, this->Key, this->Options);
+  }
+
+  /// Records a finished file (done on `rank`), and writes the manifest.
+  void record(const Entry& e, int rank)
+  {
+    (e.status == "ok" ? this->Done : this->Failed) += 1;
+    const std::string on = rank > 0 ? " on rank " + std::to_string(rank) : "";
     if (e.status == "ok")
     {
-      std::printf("%s: watermarked, MRMS %.4f%% of the diagonal (%.1f s)\n", input.c_str(),
-        100.0 * e.mrms, e.seconds);
+      std::printf("%s: watermarked%s, MRMS %.4f%% of the diagonal (%.1f s)\n", e.input.c_str(),
+        on.c_str(), 100.0 * e.mrms, e.seconds);
     }
     else
     {
-      std::printf("%s: failed: %s\n", input.c_str(), e.error.c_str());
+      std::printf("%s: failed%s: %s\n", e.input.c_str(), on.c_str(), e.error.c_str());
     }
     std::fflush(stdout);
-    entries[input] = e;
-    writeManifest(manifestPath, in, entries); // after every file, so that a rerun resumes
+    this->Entries[e.input] = e;
+    writeManifest(this->ManifestPath, this->In, this->Entries);
   }
-  writeManifest(manifestPath, in, entries);
-  std::printf("batch: %zu meshes: %d watermarked, %d already done, %d failed; wrote %s\n",
-    inputs.size(), done, skipped, failed, manifestPath.string().c_str());
-  if (failed > 0)
+
+  /// Prints the outcome; returns the number of files that failed.
+  int finish()
   {
-    throw CommandError(std::to_string(failed) + " of " + std::to_string(inputs.size()) +
+    writeManifest(this->ManifestPath, this->In, this->Entries);
+    std::printf("batch: %zu meshes: %d watermarked, %d already done, %d failed; wrote %s\n",
+      this->Inputs.size(), this->Done, this->Skipped, this->Failed,
+      this->ManifestPath.string().c_str());
+    return this->Failed;
+  }
+
+  size_t size() const { return this->Inputs.size(); }
+
+private:
+  const Entry* previous(const std::string& input) const
+  {
+    const auto found = this->Previous.find(input);
+    return found != this->Previous.end() ? &found->second : nullptr;
+  }
+
+  const BatchOptions& Options;
+  const std::string& Key;
+  const fs::path In;
+  const fs::path Out;
+  const fs::path ManifestPath;
+  std::vector<std::string> Inputs;
+  std::map<std::string, std::string> Messages;
+  std::map<std::string, Entry> Previous;
+  std::map<std::string, Entry> Entries;
+  int Done = 0;
+  int Skipped = 0;
+  int Failed = 0;
+};
+
+/// What a run left undone: the files that failed, of how many.
+struct Outcome
+{
+  int failed = 0;
+  size_t files = 0;
+};
+
+/// One process does every file in turn.
+void runSerially(BatchRun& run)
+{
+  for (Entry& e : run.pending())
+  {
+    if (run.start(e))
+    {
+      run.watermark(e);
+      run.record(e, 0);
+    }
+  }
+}
+
+/// The ranks of an MPI launch, from what mpirun's launcher (Open MPI's, or a PMI one such as
+/// MPICH's Hydra) puts in the environment: 1 when the command was not launched by one, and then
+/// MPI is never initialised.
+int launchedRanks()
+{
+  for (const char* name : { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE" })
+  {
+    if (const char* value = std::getenv(name))
+    {
+      return std::max(1, std::atoi(value));
+    }
+  }
+  return 1;
+}
+
+#ifdef SWM_HAVE_MPI
+/// The tags of the messages between rank 0 and the others.
+enum BatchTag
+{
+  ReadyTag = 7301,  ///< to rank 0: the entry of the file just done ("" at first)
+  AssignTag = 7302, ///< from rank 0: the entry of the next file ("" when there is none)
+};
+
+std::string receiveText(vtkMultiProcessController* controller, int source, int tag)
+{
+  vtkMultiProcessStream stream;
+  controller->Receive(stream, source, tag);
+  std::string text;
+  stream >> text;
+  return text;
+}
+
+void sendText(vtkMultiProcessController* controller, const std::string& text, int target, int tag)
+{
+  vtkMultiProcessStream stream;
+  stream << text;
+  controller->Send(stream, target, tag);
+}
+
+/**
+ * Rank 0 hands the files out one at a time, the largest first, to whichever rank asks, and
+ * does files itself in between, the smallest first, so that a rank waiting for it waits little;
+ * it alone writes the manifest.
+ */
+void coordinate(BatchRun& run, vtkMPIController* controller)
+{
+  auto* communicator = vtkMPICommunicator::SafeDownCast(controller->GetCommunicator());
+  std::vector<Entry> queue = run.pending();
+  size_t front = 0;
+  size_t back = queue.size();
+  const auto startNext = [&](bool largest) -> Entry*
+  {
+    while (front < back)
+    {
+      Entry& e = largest ? queue[front++] : queue[--back];
+      if (run.start(e))
+      {
+        return &e;
+      }
+    }
+    return nullptr;
+  };
+  int working = controller->GetNumberOfProcesses() - 1;
+  while (working > 0 || front < back)
+  {
+    int waiting = 0;
+    int source = 0;
+    communicator->Iprobe(vtkMultiProcessController::ANY_SOURCE, ReadyTag, &waiting, &source);
+    if (waiting)
+    {
+      const std::string done = receiveText(controller, source, ReadyTag);
+      if (!done.empty())
+      {
+        run.record(fromJson(nlohmann::json::parse(done)), source);
+      }
+      Entry* next = startNext(true);
+      sendText(controller, next ? toJson(*next).dump() : std::string(), source, AssignTag);
+      working -= next ? 0 : 1;
+    }
+    else if (Entry* mine = startNext(false))
+    {
+      run.watermark(*mine);
+      run.record(*mine, 0);
+    }
+    else
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+}
+
+/// The other ranks watermark what rank 0 hands them, and tell it each outcome.
+void work(const BatchRun& run, vtkMPIController* controller)
+{
+  std::string done;
+  for (;;)
+  {
+    sendText(controller, done, 0, ReadyTag);
+    const std::string assigned = receiveText(controller, 0, AssignTag);
+    if (assigned.empty())
+    {
+      return;
+    }
+    Entry e = fromJson(nlohmann::json::parse(assigned));
+    run.watermark(e);
+    done = toJson(e).dump();
+  }
+}
+
+/// Under mpirun: every rank checks the request alike, then rank 0 coordinates and the others
+/// work. An error on one rank after that ends them all (MPI_Abort, which VTK does not wrap),
+/// rather than leaving the others waiting for it.
+Outcome runOnRanks(const BatchOptions& options, const std::string& key)
+{
+  vtkNew<vtkMPIController> controller;
+  int argc = 0;
+  char** argv = nullptr;
+  controller->Initialize(&argc, &argv, 0);
+  const int rank = controller->GetLocalProcessId();
+  Outcome outcome;
+  try
+  {
+    BatchRun run(options, key);
+    if (rank == 0)
+    {
+      fs::create_directories(options.outputDir);
+    }
+    controller->Barrier();
+    try
+    {
+      if (rank == 0)
+      {
+        coordinate(run, controller);
+        outcome = { run.finish(), run.size() };
+      }
+      else
+      {
+        work(run, controller);
+      }
+    }
+    catch (const std::exception& error)
+    {
+      std::fprintf(stderr, "error on rank %d: %s\n", rank, error.what());
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+  }
+  catch (...)
+  {
+    controller->Finalize();
+    throw;
+  }
+  controller->Finalize();
+  // Rank 0 alone reports; mpirun fails when it does.
+  return outcome;
+}
+#endif
+
+/// Runs the batch on the ranks of an MPI launch, or in this process alone; returns what failed
+/// (on rank 0; the other ranks report nothing).
+Outcome runDistributed(const BatchOptions& options, const std::string& key)
+{
+  if (launchedRanks() > 1)
+  {
+#ifdef SWM_HAVE_MPI
+    return runOnRanks(options, key);
+#else
+    // Every rank would do every file, into the same folder.
+    throw CommandError("this build has no MPI (its VTK lacks ParallelMPI): run batch without "
+                       "mpirun");
+#endif
+  }
+  BatchRun run(options, key);
+  fs::create_directories(options.outputDir);
+  runSerially(run);
+  return { run.finish(), run.size() };
+}
+
+void runBatch(const BatchOptions& options)
+{
+  swm::SecretKey key; // wiped on every way out of the command
+  options.key.resolve(key);
+  const Outcome outcome = runDistributed(options, key.value);
+  if (outcome.failed > 0)
+  {
+    throw CommandError(std::to_string(outcome.failed) + " of " + std::to_string(outcome.files) +
       " meshes failed; manifest.json gives each reason");
   }
 }

@@ -55,3 +55,7 @@ install(FILES "${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py"
 # The bundled meshes: the demo and the benchmark read them.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/Data/"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/SpectralWatermark/Data")
+if (TARGET VTK::ParallelMPI)
+  target_link_libraries(spectral-watermark PRIVATE VTK::ParallelMPI VTK::ParallelCore VTK::mpi)
+  target_compile_definitions(spectral-watermark PRIVATE SWM_HAVE_MPI)
+endif ()

@@ -32,3 +32,11 @@ add_test(NAME cli.batch
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBatch.py"
     "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}")
 set_tests_properties(cli.batch PROPERTIES LABELS "cli" TIMEOUT 900)
+
+# The same on two MPI ranks, against the serial run, where the program has MPI.
+if (TARGET VTK::ParallelMPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi.batch
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBatch.py"
+      "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}" "${MPIEXEC_EXECUTABLE}")
+  set_tests_properties(mpi.batch PROPERTIES LABELS "mpi" TIMEOUT 900)
+endif ()
