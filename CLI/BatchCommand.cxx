@@ -129,27 +129,6 @@ std::string fileDigest(const fs::path& path)
   return hex;
 }
 
-/// The meshes under `root` that readMesh() reads, by their paths relative to it, in order.
-std::vector<std::string> findMeshes(const fs::path& root)
-{
-  static const std::vector<std::string> extensions = { ".ply", ".obj", ".stl", ".vtp", ".vtk",
-    ".off" };
-  std::vector<std::string> found;
-  for (const fs::directory_entry& item : fs::recursive_directory_iterator(root))
-  {
-    std::string extension = item.path().extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (item.is_regular_file() &&
-      std::find(extensions.begin(), extensions.end(), extension) != extensions.end())
-    {
-      found.push_back(fs::relative(item.path(), root).generic_string());
-    }
-  }
-  std::sort(found.begin(), found.end());
-  return found;
-}
-
 /// A CSV file of `input,message` lines after that header: each input relative to INPUT_DIR.
 std::map<std::string, std::string> readMessages(const std::string& path)
 {
@@ -336,7 +315,7 @@ public:
     {
       swm::parseMessage(options.message);
     }
-    this->Inputs = findMeshes(this->In);
+    this->Inputs = filesUnder(options.inputDir, isMeshFile);
     for (const auto& [input, message] : this->Messages)
     {
       if (!std::binary_search(this->Inputs.begin(), this->Inputs.end(), input))

@@ -22,10 +22,12 @@ target_compile_options(swm_command_support PRIVATE ${swm_warning_flags})
 add_executable(spectral-watermark
   AttackCommand.cxx
   BatchCommand.cxx
+  BatchExtractCommand.cxx
   BenchCommand.cxx
   DemoCommand.cxx
   EmbedCommand.cxx
   Embedding.cxx
+  Reading.cxx
   ExtractCommand.cxx
   MetricsCommand.cxx
   PatchesCommand.cxx

@@ -67,6 +67,27 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
   return mesh;
 }
 
+std::vector<std::string> filesUnder(
+  const std::string& root, const std::function<bool(const std::string&)>& keep)
+{
+  namespace fs = std::filesystem;
+  std::vector<std::string> found;
+  for (const fs::directory_entry& item : fs::recursive_directory_iterator(root))
+  {
+    if (item.is_regular_file() && keep(item.path().string()))
+    {
+      found.push_back(fs::relative(item.path(), root).generic_string());
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+bool isMeshFile(const std::string& path)
+{
+  return vtkMeshFileReader::IsSupportedFileName(path.c_str());
+}
+
 void checkWritable(const std::string& path, bool force, const std::vector<std::string>& inputs)
 {
   if (!vtkMeshFileWriter::IsSupportedFileName(path.c_str()))

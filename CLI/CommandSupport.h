@@ -45,6 +45,14 @@ void update(vtkAlgorithm* algorithm);
 /// Reads a mesh of any supported format; throws CommandError naming the file on failure.
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path);
 
+/// The files under `root`, searched recursively, that `keep` accepts (it gets each path), by
+/// their paths relative to `root` with '/' between folders, in order.
+std::vector<std::string> filesUnder(
+  const std::string& root, const std::function<bool(const std::string&)>& keep);
+
+/// Whether readMesh() reads the file at `path`, by its extension.
+bool isMeshFile(const std::string& path);
+
 /// Writes a mesh by extension. Refuses to write over any of `inputs`, and over an existing
 /// file unless `force`; the file appears whole or not at all.
 void writeMesh(

@@ -16,6 +16,7 @@ namespace swmcli
 void addPatchesCommand(CLI::App& app);
 void addEmbedCommand(CLI::App& app);
 void addBatchCommand(CLI::App& app);
+void addBatchExtractCommand(CLI::App& app);
 void addExtractCommand(CLI::App& app);
 void addAttackCommand(CLI::App& app);
 void addMetricsCommand(CLI::App& app);

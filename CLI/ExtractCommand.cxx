@@ -2,19 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "Reading.h"
 
-#include "vtkConnectivityResample.h"
-#include "vtkMeshAlignPowell.h"
-#include "vtkSpectralWatermarkExtract.h"
-
-#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkTable.h"
-#include "vtkVariant.h"
 
 #include "swm/alignment/Alignment.h"
 #include "swm/watermark/KeyFile.h"
@@ -22,7 +14,6 @@
 #include "swmJson.h"
 #include <CLI/CLI.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -41,118 +32,9 @@ struct ExtractOptions
   std::string reference;
   std::string expect;
   KeyOptions key;
-  // The filters' own defaults, so that the command line states none of its own.
-  double threshold = vtkNew<vtkSpectralWatermarkExtract>()->GetFalseAlarmThreshold();
-  int threads = 0;
+  ReadSettings read;
   bool json = false;
-  bool noAlign = false;
-  bool noResample = false;
-  bool alignPerPatch = false;
-  std::string preset;
-  std::vector<double> initialTransform;
-  double searchRadius = vtkNew<vtkConnectivityResample>()->GetSearchRadius();
 };
-
-std::string stringField(vtkFieldData* fields, const char* name)
-{
-  vtkAbstractArray* array = fields->GetAbstractArray(name);
-  return array ? array->GetVariantValue(0).ToString() : std::string();
-}
-
-double numberField(vtkFieldData* fields, const char* name)
-{
-  vtkDataArray* array = fields->GetArray(name);
-  return array ? array->GetTuple1(0) : std::nan("");
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// What each step of align -> resample -> extract did.
-struct Steps
-{
-  std::vector<double> matrix = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-  double alignmentError = 0.0;
-  double inlierFraction = 1.0;
-  double overlap = 1.0;
-  bool alignmentTrusted = true;
-  double alignSeconds = 0.0;
-  bool sameConnectivity = false;
-  bool resampled = false;
-  double vertexCoverage = 1.0;
-  double resampleSeconds = 0.0;
-  double extractSeconds = 0.0;
-};
-
-/// The suspect in the reference's frame (vtkMeshAlignPowell), unless --no-align.
-vtkSmartPointer<vtkPolyData> aligned(
-  const ExtractOptions& options, vtkPolyData* suspect, vtkPolyData* reference, Steps& steps)
-{
-  if (options.noAlign)
-  {
-    return suspect;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  auto align = vtkSmartPointer<vtkMeshAlignPowell>::New();
-  align->SetSuspectData(suspect);
-  align->SetReferenceData(reference);
-  align->SetAlignPerPatch(options.alignPerPatch);
-  align->SetMethod(presetMethod(options.preset));
-  align->SetNumberOfThreads(options.threads);
-  if (!options.initialTransform.empty())
-  {
-    align->SetCoarseMode(vtkMeshAlignPowell::INITIAL);
-    align->SetInitialTransform(options.initialTransform.data());
-  }
-  update(align);
-  vtkSmartPointer<vtkPolyData> result = align->GetOutput();
-  vtkDataArray* m = result->GetFieldData()->GetArray("AlignmentMatrix");
-  for (int k = 0; k < 16; ++k)
-  {
-    steps.matrix[k] =
-      m->GetComponent(k / m->GetNumberOfComponents(), k % m->GetNumberOfComponents());
-  }
-  vtkFieldData* fields = result->GetFieldData();
-  steps.alignmentError = fields->GetArray("AlignmentError")->GetTuple1(0);
-  steps.inlierFraction = fields->GetArray("AlignmentInlierFraction")->GetTuple1(0);
-  steps.overlap = fields->GetArray("AlignmentOverlap")->GetTuple1(0);
-  steps.alignmentTrusted = fields->GetArray("AlignmentTrusted")->GetTuple1(0) != 0.0;
-  steps.alignSeconds = secondsSince(start);
-  return result;
-}
-
-/// The suspect on the reference's connectivity (vtkConnectivityResample), unless --no-resample
-/// or it has the reference's very cells: its vertices correspond already, and resampling would
-/// only lose the tangential part of each displacement.
-vtkSmartPointer<vtkPolyData> resampled(
-  const ExtractOptions& options, vtkPolyData* suspect, vtkPolyData* reference, Steps& steps)
-{
-  steps.sameConnectivity = vtkConnectivityResample::HasSameCells(reference, suspect);
-  steps.resampled = !options.noResample && !steps.sameConnectivity;
-  if (!steps.resampled)
-  {
-    return suspect;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  auto resample = vtkSmartPointer<vtkConnectivityResample>::New();
-  resample->SetReferenceData(reference);
-  resample->SetSuspectData(suspect);
-  resample->SetSearchRadius(options.searchRadius);
-  resample->SetNumberOfThreads(options.threads);
-  update(resample);
-  vtkSmartPointer<vtkPolyData> result = resample->GetOutput();
-  vtkDataArray* hits = result->GetPointData()->GetArray("ResampleHit");
-  double sum = 0.0;
-  for (vtkIdType i = 0; i < hits->GetNumberOfTuples(); ++i)
-  {
-    sum += hits->GetTuple1(i);
-  }
-  steps.vertexCoverage = hits->GetNumberOfTuples() ? sum / hits->GetNumberOfTuples() : 0.0;
-  steps.resampleSeconds = secondsSince(start);
-  return result;
-}
 
 void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps& steps)
 {
@@ -165,7 +47,7 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   report["bits"] = stringField(fields, "Bits");
   report["false_alarm_probability"] = numberField(fields, "FalseAlarmProbability");
   report["log10_false_alarm_probability"] = numberField(fields, "Log10FalseAlarmProbability");
-  report["false_alarm_threshold"] = options.threshold;
+  report["false_alarm_threshold"] = options.read.threshold;
   report["detection_score"] = numberField(fields, "DetectionScore");
   if (fields->GetArray("BitErrors"))
   {
@@ -196,7 +78,7 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
       { { "correlation", correlation->GetTuple1(p) }, { "coverage", coverage->GetTuple1(p) } });
   }
   report["patches"] = patches;
-  report["aligned"] = !options.noAlign;
+  report["aligned"] = !options.read.noAlign;
   report["resampled"] = steps.resampled;
   report["alignment_error"] = steps.alignmentError;
   report["alignment_ok"] = steps.alignmentTrusted;
@@ -212,7 +94,7 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
 void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps& steps)
 {
   const std::vector<double>& m = steps.matrix;
-  if (!options.noAlign)
+  if (!options.read.noAlign)
   {
     std::printf("aligned: error %.3g of the bounding-box diagonal, scale %.4g (%.2f s)\n",
       steps.alignmentError,
@@ -228,7 +110,7 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
         100.0 * swm::TrustedInlierFraction);
     }
   }
-  if (steps.sameConnectivity && !options.noResample)
+  if (steps.sameConnectivity && !options.read.noResample)
   {
     std::printf("resampled: not needed, the suspect has the reference's cells\n");
   }
@@ -246,12 +128,12 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   if (log10Probability < -300.0)
   {
     std::printf("verdict: %s (false-alarm probability 1e%.0f; threshold %g)\n", verdict,
-      log10Probability, options.threshold);
+      log10Probability, options.read.threshold);
   }
   else
   {
     std::printf("verdict: %s (false-alarm probability %.3g; threshold %g)\n", verdict,
-      numberField(fields, "FalseAlarmProbability"), options.threshold);
+      numberField(fields, "FalseAlarmProbability"), options.read.threshold);
   }
   if (detected)
   {
@@ -292,34 +174,15 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
 
 void runExtract(const ExtractOptions& options)
 {
-  if (!options.initialTransform.empty() && options.noAlign)
-  {
-    throw CommandError("--initial-transform starts the alignment, which --no-align skips");
-  }
   swm::SecretKey key; // wiped on every way out of the command
   options.key.resolve(key);
   vtkSmartPointer<vtkPolyData> reference = readMesh(options.reference);
   vtkSmartPointer<vtkPolyData> suspect = readMesh(options.suspect);
 
   Steps steps;
-  vtkSmartPointer<vtkPolyData> sampled =
-    resampled(options, aligned(options, suspect, reference, steps), reference, steps);
-  const auto start = std::chrono::steady_clock::now();
-  auto extract = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
-  extract->SetReferenceData(reference);
-  extract->SetSuspectData(sampled);
-  extract->SetKey(key.value.c_str());
-  if (!options.expect.empty())
-  {
-    extract->SetExpectedMessage(options.expect.c_str());
-  }
-  extract->SetFalseAlarmThreshold(options.threshold);
-  extract->SetMethod(presetMethod(options.preset));
-  extract->SetNumberOfThreads(options.threads);
-  update(extract);
-  steps.extractSeconds = secondsSince(start);
-
-  vtkFieldData* fields = extract->GetOutput(0)->GetFieldData();
+  vtkSmartPointer<vtkPolyData> read =
+    readWatermark(suspect, reference, key.value, options.expect, options.read, steps);
+  vtkFieldData* fields = read->GetFieldData();
   (options.json ? printJSON : printText)(options, fields, steps);
 }
 
@@ -339,35 +202,8 @@ void addExtractCommand(CLI::App& app)
     ->check(CLI::ExistingFile);
   options->key.addTo(command);
   command->add_option("--expect", options->expect, "The message expected; prints the bit errors");
-  command
-    ->add_option("--threshold", options->threshold,
-      "Largest false-alarm probability at which a watermark counts as detected")
-    ->capture_default_str()
-    ->check(CLI::Range(0.0, 1.0));
-  addPresetOption(command, options->preset,
-    "The method the reference was made with; by default the one it records (naming the other "
-    "fails)");
-  command->add_option("--threads", options->threads, "Threads; 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
   command->add_flag("--json", options->json, "Print one JSON object instead of text");
-  command->add_flag("--no-align", options->noAlign,
-    "The suspect is already in the reference's frame: skip alignment");
-  command->add_flag("--no-resample", options->noResample,
-    "The suspect already has the reference's points and cells: skip resampling");
-  command
-    ->add_option("--initial-transform", options->initialTransform,
-      "Start the alignment from this suspect-to-reference matrix: 16 numbers, row-major, "
-      "separated by commas")
-    ->delimiter(',')
-    ->expected(16);
-  command->add_flag("--align-per-patch", options->alignPerPatch,
-    "After the global fit, align each patch on its own (for crops of transformed meshes)");
-  command
-    ->add_option("--search-radius", options->searchRadius,
-      "Resampling ray length, as a fraction of the reference's bounding-box diagonal")
-    ->capture_default_str()
-    ->check(CLI::Range(1e-6, 1.0));
+  options->read.addTo(command);
   command->callback([options]() { runExtract(*options); });
 }
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv)
   swmcli::addPatchesCommand(app);
   swmcli::addEmbedCommand(app);
   swmcli::addBatchCommand(app);
+  swmcli::addBatchExtractCommand(app);
   swmcli::addExtractCommand(app);
   swmcli::addAttackCommand(app);
   swmcli::addMetricsCommand(app);

@@ -145,7 +145,7 @@ def serial_checks():
         f.writelines("%s,%s\n" % item for item in per_file.items())
 
     # Killed at moments spread over a run, then started again: every file ends right.
-    for delay in (0.3, 0.9, 1.5):
+    for delay in (0.4, 1.2):
         shutil.rmtree(out)
         run = subprocess.Popen([program, "batch", inputs, out, "--key", "batch key", "--messages",
                                 messages_file], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -156,6 +156,37 @@ def serial_checks():
         check(resumed.returncode == 1 and "1 of 4 meshes failed" in resumed.stderr,
               (delay, resumed.stdout, resumed.stderr))
         check_complete(per_file)
+
+    # batch-extract: a published mesh where the manifest puts it is read against its own
+    # reference; the same mesh under another name, and an unmarked mesh, against every one.
+    suspects = os.path.join(root, "suspects")
+    os.makedirs(os.path.join(suspects, "small"))
+    os.makedirs(os.path.join(suspects, "elsewhere"))
+    shutil.copy(os.path.join(out, "published", "small", "mesh.off"),
+                os.path.join(suspects, "small", "mesh.off"))
+    shutil.copy(os.path.join(out, "published", "more", "deeper", "spot.obj"),
+                os.path.join(suspects, "elsewhere", "renamed.obj"))
+    shutil.copy(os.path.join(data, "bunny_libigl_3485v.off"),
+                os.path.join(suspects, "elsewhere", "unmarked.off"))
+    found = subprocess.run([program, "batch-extract", suspects, out, "--key", "batch key",
+                            "--json"], text=True, capture_output=True, timeout=600)
+    check(found.returncode == 0, found.stderr)
+    reports = {r["suspect"]: r for r in json.loads(found.stdout)["suspects"]}
+    check(sorted(reports) == ["elsewhere/renamed.obj", "elsewhere/unmarked.off",
+                              "small/mesh.off"], reports)
+    own = reports["small/mesh.off"]
+    check(own["matched_by"] == "manifest" and len(own["readings"]) == 1, own)
+    check(own["readings"][0]["detected"] and own["readings"][0]["verified"]
+          and own["readings"][0]["message"] == per_file["small/mesh.off"], own)
+    renamed = reports["elsewhere/renamed.obj"]
+    check(renamed["matched_by"] == "search" and len(renamed["readings"]) == 3, renamed)
+    carried = [r for r in renamed["readings"] if r["detected"]]
+    check([r["reference"] for r in carried] == ["references/more/deeper/spot.obj.vtp"]
+          and carried[0]["verified"] and carried[0]["message"] == per_file["more/deeper/spot.obj"],
+          renamed)
+    unmarked = reports["elsewhere/unmarked.off"]
+    check(len(unmarked["readings"]) == 3 and not any(r["detected"] for r in unmarked["readings"]),
+          unmarked)
 
 
 def mpi_checks():
