@@ -13,6 +13,7 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -54,8 +55,12 @@ enum class Layout
 
 std::string writeAs(vtkPolyData* mesh, Layout layout)
 {
-  const fs::path path =
-    fs::path(testing::TempDir()) / ("swm-xml-" + std::to_string(static_cast<int>(layout)) + ".vtp");
+  // Named after the test too (a parameterised one's name holds a '/'): ctest -j runs this
+  // file's tests at once, in one folder.
+  std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::replace(test.begin(), test.end(), '/', '-');
+  const fs::path path = fs::path(testing::TempDir()) /
+    ("swm-xml-" + test + "-" + std::to_string(static_cast<int>(layout)) + ".vtp");
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(path.c_str());
   writer->SetInputData(mesh);
