@@ -258,9 +258,11 @@ void watermarkFile(Entry& e, const fs::path& in, const fs::path& out, const std:
     e.mrms = watermarkMRMS(mesh, embedded.watermarked, options.settings.threads);
     fs::create_directories(output.parent_path());
     fs::create_directories(reference.parent_path());
+    // Each hash right after its file, so that a failed entry still vouches for what this
+    // command wrote, and a rerun may replace it.
     writeMesh(embedded.watermarked, output.string(), true, { (in / e.input).string() });
-    writeMesh(embedded.reference, reference.string(), true, { (in / e.input).string() });
     e.outputHash = fileDigest(output);
+    writeMesh(embedded.reference, reference.string(), true, { (in / e.input).string() });
     e.referenceHash = fileDigest(reference);
     e.status = "ok";
     e.error.clear();
@@ -268,8 +270,6 @@ void watermarkFile(Entry& e, const fs::path& in, const fs::path& out, const std:
   catch (const std::exception& error)
   {
     e.error = error.what();
-    e.outputHash.clear();
-    e.referenceHash.clear();
   }
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
