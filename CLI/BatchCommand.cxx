@@ -4,6 +4,7 @@
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "Embedding.h"
+#include "Manifest.h"
 
 #include "vtkPolyData.h"
 
@@ -52,54 +53,6 @@ struct BatchOptions
   EmbedSettings settings;
   bool force = false;
 };
-
-/// The status of an entry whose files are being written.
-const char* const Writing = "writing";
-
-/// What the manifest says of one input file. Paths are relative: `input` to INPUT_DIR, the
-/// others to OUTPUT_DIR.
-struct Entry
-{
-  std::string input;
-  std::string output;
-  std::string reference;
-  std::string inputHash;
-  std::string outputHash;
-  std::string referenceHash;
-  std::string message;
-  std::string status; ///< "ok", "failed", or Writing while its files are written
-  std::string error;
-  double seconds = 0.0;
-  double mrms = std::nan(""); ///< over the diagonal
-};
-
-nlohmann::json toJson(const Entry& e)
-{
-  return { { "input", e.input }, { "output", e.output }, { "reference", e.reference },
-    { "input_sha256", e.inputHash }, { "output_sha256", e.outputHash },
-    { "reference_sha256", e.referenceHash }, { "message", e.message }, { "status", e.status },
-    { "error", e.error }, { "seconds", e.seconds },
-    { "mrms", std::isnan(e.mrms) ? nlohmann::json() : nlohmann::json(e.mrms) } };
-}
-
-Entry fromJson(const nlohmann::json& j)
-{
-  Entry e;
-  const auto text = [&](const char* name)
-  { return j.contains(name) && j[name].is_string() ? j[name].get<std::string>() : ""; };
-  e.input = text("input");
-  e.output = text("output");
-  e.reference = text("reference");
-  e.inputHash = text("input_sha256");
-  e.outputHash = text("output_sha256");
-  e.referenceHash = text("reference_sha256");
-  e.message = text("message");
-  e.status = text("status");
-  e.error = text("error");
-  e.seconds = j.contains("seconds") && j["seconds"].is_number() ? j["seconds"].get<double>() : 0.0;
-  e.mrms = j.contains("mrms") && j["mrms"].is_number() ? j["mrms"].get<double>() : std::nan("");
-  return e;
-}
 
 /// The SHA-256 of a file's bytes, in hexadecimal; empty when it cannot be read.
 std::string fileDigest(const fs::path& path)
@@ -163,56 +116,6 @@ std::map<std::string, std::string> readMessages(const std::string& path)
     }
   }
   return messages;
-}
-
-std::map<std::string, Entry> readManifest(const fs::path& path)
-{
-  std::map<std::string, Entry> entries;
-  std::ifstream file(path);
-  if (!file)
-  {
-    return entries;
-  }
-  nlohmann::json manifest;
-  try
-  {
-    manifest = nlohmann::json::parse(file);
-  }
-  catch (const nlohmann::json::exception& error)
-  {
-    throw CommandError(path.string() + " is not a manifest this command wrote (" + error.what() +
-      "); move it away to start anew");
-  }
-  for (const nlohmann::json& j : manifest.value("files", nlohmann::json::array()))
-  {
-    const Entry e = fromJson(j);
-    entries[e.input] = e;
-  }
-  return entries;
-}
-
-/// The manifest, written whole to a sibling file and renamed over the old one, so that a run
-/// killed at any moment leaves a manifest that reads.
-void writeManifest(
-  const fs::path& path, const fs::path& inputDir, std::map<std::string, Entry>& entries)
-{
-  nlohmann::json files = nlohmann::json::array();
-  for (const auto& [input, entry] : entries)
-  {
-    files.push_back(toJson(entry));
-  }
-  const nlohmann::json manifest = { { "manifest", "spectral-watermark batch" }, { "version", 1 },
-    { "input_dir", fs::absolute(inputDir).lexically_normal().string() }, { "files", files } };
-  const fs::path partial = path.string() + ".partial";
-  {
-    std::ofstream file(partial);
-    file << manifest.dump(1) << "\n";
-    if (!file)
-    {
-      throw CommandError("cannot write " + partial.string());
-    }
-  }
-  fs::rename(partial, path);
 }
 
 /// Whether a previous run finished this file and nothing has changed since.

@@ -3,6 +3,7 @@
 // `batch-extract`: which references each suspect of a folder carries.
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "Manifest.h"
 #include "Reading.h"
 
 #include "vtkSpectralWatermarkExtract.h"
@@ -19,7 +20,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -61,48 +61,23 @@ struct SuspectReport
   std::vector<Reading> readings;
 };
 
-/// The references of a `batch` manifest in `folder`, by the input each was made from; empty
-/// when the folder has no manifest.
-std::map<std::string, std::string> manifestReferences(const fs::path& folder)
-{
-  std::map<std::string, std::string> references;
-  std::ifstream file(folder / "manifest.json");
-  if (!file)
-  {
-    return references;
-  }
-  nlohmann::json manifest;
-  try
-  {
-    manifest = nlohmann::json::parse(file);
-  }
-  catch (const nlohmann::json::exception& error)
-  {
-    throw CommandError(
-      (folder / "manifest.json").string() + " does not read (" + error.what() + ")");
-  }
-  for (const nlohmann::json& entry : manifest.value("files", nlohmann::json::array()))
-  {
-    if (entry.value("status", "") == "ok")
-    {
-      references[entry.value("input", "")] = entry.value("reference", "");
-    }
-  }
-  return references;
-}
-
 /// Which references to read each suspect against: the manifest's for its path, else all; into
 /// `suspectsOf`, each reference's suspects, by their index in the result.
 std::vector<SuspectReport> plan(
   const BatchExtractOptions& options, std::map<std::string, std::vector<size_t>>& suspectsOf)
 {
   const fs::path root(options.references);
-  const std::map<std::string, std::string> byInput = manifestReferences(root);
-  // With a manifest, its references only: the folder also holds the published meshes.
+  // With a manifest, the references of its finished files only: the folder also holds the
+  // published meshes.
+  std::map<std::string, std::string> byInput;
   std::vector<std::string> all;
-  for (const auto& [input, reference] : byInput)
+  for (const auto& [input, entry] : readManifest(root / "manifest.json"))
   {
-    all.push_back(reference);
+    if (entry.status == "ok")
+    {
+      byInput[input] = entry.reference;
+      all.push_back(entry.reference);
+    }
   }
   if (byInput.empty())
   {

@@ -1,8 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
 # SPDX-License-Identifier: BSD-3-Clause
 # What every subcommand, and the benchmark's harness (Benchmarks/Robustness), share: errors,
-# mesh files, VTK's messages and the installed data.
-add_library(swm_command_support STATIC CommandSupport.cxx)
+# mesh files, VTK's messages, the installed data, and the reading of a suspect.
+add_library(swm_command_support STATIC CommandSupport.cxx Reading.cxx)
 target_include_directories(swm_command_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(swm_command_support
   PUBLIC
@@ -27,7 +27,7 @@ add_executable(spectral-watermark
   DemoCommand.cxx
   EmbedCommand.cxx
   Embedding.cxx
-  Reading.cxx
+  Manifest.cxx
   ExtractCommand.cxx
   MetricsCommand.cxx
   PatchesCommand.cxx

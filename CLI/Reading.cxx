@@ -75,6 +75,8 @@ vtkSmartPointer<vtkPolyData> aligned(
   steps.inlierFraction = fields->GetArray("AlignmentInlierFraction")->GetTuple1(0);
   steps.overlap = fields->GetArray("AlignmentOverlap")->GetTuple1(0);
   steps.alignmentTrusted = fields->GetArray("AlignmentTrusted")->GetTuple1(0) != 0.0;
+  steps.equation9Error = numberField(fields, "AlignmentEquation9Error");
+  steps.equation9HitFraction = numberField(fields, "AlignmentEquation9HitFraction");
   steps.alignSeconds = secondsSince(start);
   return result;
 }

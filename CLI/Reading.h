@@ -3,13 +3,14 @@
 #ifndef swmcli_Reading_h
 #define swmcli_Reading_h
 
-// The reading that `extract` runs on one suspect and `batch-extract` on each of a folder's:
-// align, resample, extract, with their options.
+// The reading that `extract` runs on one suspect, and `batch-extract` and the benchmark on
+// many: align, resample, extract, with their options.
 
 #include "CommandSupport.h"
 
 #include "vtkSmartPointer.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,13 @@ struct Steps
   double inlierFraction = 1.0;
   double overlap = 1.0;
   bool alignmentTrusted = true;
+  ///@{
+  /// The paper's eq. 9 error of the fit, over the diagonal, and the share of its rays that hit
+  /// (vtkMeshAlignPowell's AlignmentEquation9Error and AlignmentEquation9HitFraction); NaN
+  /// without alignment.
+  double equation9Error = std::nan("");
+  double equation9HitFraction = std::nan("");
+  ///@}
   double alignSeconds = 0.0;
   bool sameConnectivity = false;
   bool resampled = false;

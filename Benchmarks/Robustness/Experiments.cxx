@@ -3,9 +3,8 @@
 #include "Experiments.h"
 
 #include "BenchSupport.h"
+#include "Reading.h"
 
-#include "vtkConnectivityResample.h"
-#include "vtkMeshAlignPowell.h"
 #include "vtkMeshDistortion.h"
 #include "vtkSpectralWatermarkEmbed.h"
 #include "vtkSpectralWatermarkExtract.h"
@@ -190,36 +189,22 @@ Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
   const auto start = Clock::now();
   try
   {
-    auto align = vtkSmartPointer<vtkMeshAlignPowell>::New();
-    align->SetSuspectData(suspect);
-    align->SetReferenceData(reference);
-    align->SetAlignPerPatch(alignment.perPatch);
+    // The reading of `spectral-watermark extract`, with the filters' defaults.
+    swmcli::ReadSettings read;
+    read.threads = threads;
+    read.alignPerPatch = alignment.perPatch;
     if (alignment.initialTransform)
     {
-      align->SetCoarseMode(vtkMeshAlignPowell::INITIAL);
-      align->SetInitialTransform(alignment.initialTransform->data());
+      read.initialTransform.assign(
+        alignment.initialTransform->begin(), alignment.initialTransform->end());
     }
-    align->SetNumberOfThreads(threads);
-    update(align);
-    vtkSmartPointer<vtkPolyData> sampled = align->GetOutput();
-    result.alignmentError = field(sampled, "AlignmentError");
-    result.equation9Error = field(sampled, "AlignmentEquation9Error");
-    result.equation9HitFraction = field(sampled, "AlignmentEquation9HitFraction");
-    if (!vtkConnectivityResample::HasSameCells(reference, sampled))
-    {
-      auto resample = vtkSmartPointer<vtkConnectivityResample>::New();
-      resample->SetReferenceData(reference);
-      resample->SetSuspectData(sampled);
-      resample->SetNumberOfThreads(threads);
-      update(resample);
-      sampled = resample->GetOutput();
-    }
-    extract->SetReferenceData(reference);
-    extract->SetSuspectData(sampled);
-    extract->SetExpectedMessage(expected.c_str());
-    extract->SetNumberOfThreads(threads);
-    update(extract);
-    vtkPolyData* out = extract->GetOutput();
+    swmcli::Steps steps;
+    const std::string key = extract->GetKey() ? extract->GetKey() : "";
+    const vtkSmartPointer<vtkPolyData> out =
+      swmcli::readWatermark(suspect, reference, key, expected, read, steps, extract);
+    result.alignmentError = steps.alignmentError;
+    result.equation9Error = steps.equation9Error;
+    result.equation9HitFraction = steps.equation9HitFraction;
     result.bitErrors = static_cast<int>(field(out, "BitErrors"));
     result.detected = field(out, "Detected") != 0.0;
     result.verified = field(out, "Verified") != 0.0;

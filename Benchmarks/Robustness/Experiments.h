@@ -54,6 +54,9 @@ std::string cellName(const GridAttack& attack);
 /// CommandError for a name the grid does not have, listing those it has.
 std::vector<GridAttack> selectedAttacks(const Settings& settings);
 
+/// Quadric simplification of `mesh` to about `vertices` vertices.
+AttackStep simplifyTo(vtkPolyData* mesh, double vertices);
+
 /// Applies the steps in turn; step k of a random attack draws from seed 16 `seed` + k. Throws
 /// CommandError on failure.
 vtkSmartPointer<vtkPolyData> applyAttack(

@@ -23,15 +23,14 @@
 namespace swmbench
 {
 
-namespace
-{
-
-/// Simplification to about `vertices` vertices of `mesh`.
 AttackStep simplifyTo(vtkPolyData* mesh, double vertices)
 {
   const double ratio = 1.0 - vertices / static_cast<double>(mesh->GetNumberOfPoints());
   return { "simplify", { { "ratio", exactText(ratio) } } };
 }
+
+namespace
+{
 
 /// Implicit remeshing of `mesh` straight to about `vertices` vertices: the signed distance on a
 /// grid coarse enough for that count. The level set's vertex count is not exactly proportional
@@ -47,14 +46,15 @@ AttackStep coarseRemeshTo(vtkPolyData* mesh, double vertices)
   return remesh(got > 0.0 ? ratio * vertices / got : ratio);
 }
 
+/// Implicit remeshing at the mesh's own resolution: every vertex moved, the connectivity new.
+const AttackStep FullRemesh{ "remesh", { { "vertex-ratio", "1" } } };
+
 /// The paper's remeshing, as near as this project can come to MeshToSS, which fits a
-/// subdivision surface and samples it anew: implicit remeshing at the mesh's own resolution
-/// (every vertex moved, the connectivity replaced), then quadric simplification to `vertices`.
-std::vector<AttackStep> remeshTo(vtkPolyData* mesh, double vertices)
+/// subdivision surface and samples it anew: FullRemesh, then quadric simplification to
+/// `vertices` of the mesh that FullRemesh made, `remeshed`.
+std::vector<AttackStep> remeshTo(vtkPolyData* remeshed, double vertices)
 {
-  const AttackStep remesh{ "remesh", { { "vertex-ratio", "1" } } };
-  vtkSmartPointer<vtkPolyData> remeshed = applyAttack(mesh, { remesh }, 1);
-  return { remesh, simplifyTo(remeshed, vertices) };
+  return { FullRemesh, simplifyTo(remeshed, vertices) };
 }
 
 const AttackStep Similarity{ "similarity", {} };
@@ -127,19 +127,22 @@ public:
     const auto read = [&](const char* figure, const std::string& name, vtkPolyData* suspect,
                         const AlignmentChoice& alignment = {})
     { this->run(figure, name, h.reference, suspect, "horse key", "0xdeadbeef", alignment); };
-    const std::vector<AttackStep> remesh8000 = remeshTo(h.mesh, 8000);
+    // Remeshed once here for its vertex count; each chain below remeshes again, as an attacker
+    // would, so that its seeds stay those of its own steps.
+    const vtkSmartPointer<vtkPolyData> remeshed = applyAttack(h.mesh, { FullRemesh }, 1);
+    const std::vector<AttackStep> remesh8000 = remeshTo(remeshed, 8000);
     const auto then = [](std::vector<AttackStep> steps, const std::vector<AttackStep>& more)
     {
       steps.insert(steps.end(), more.begin(), more.end());
       return steps;
     };
     read("Fig. 6", "horse remeshed to 8000 vertices", attacked(remesh8000, 1));
-    read("Fig. 6", "horse remeshed to 2000 vertices", attacked(remeshTo(h.mesh, 2000), 1));
+    read("Fig. 6", "horse remeshed to 2000 vertices", attacked(remeshTo(remeshed, 2000), 1));
     this->Cases.back().paperResult = AllBitsRead;
     read("Fig. 6", "horse remeshed to 8000, similarity transform",
       attacked(then(remesh8000, { Similarity }), 2));
     vtkSmartPointer<vtkPolyData> cropped =
-      attacked(then(remeshTo(h.mesh, 30000), { crop("0.3"), Similarity }), 3);
+      attacked(then(remeshTo(remeshed, 30000), { crop("0.3"), Similarity }), 3);
     read("Fig. 6", "horse remeshed to 30000, 30% cropped, similarity transform", cropped);
     const std::array<double, 16> manual = undoSimilarity(cropped);
     read("Fig. 6", "the same, started from the similarity undone (the paper's manual alignment)",
@@ -162,14 +165,11 @@ public:
 
   /// The bunny at 13,990 vertices, 34 patches of 310, 32 bits, chip rate 2, beta 0.002 (Fig. 7),
   /// attacked in the paper's order: simplification, crop, then the similarity.
-  void bunny(const std::string& data)
+  void bunny(vtkPolyData* bunny)
   {
     std::printf("the paper's bunny: 13,990 vertices, 34 patches of 310, 32 bits, chip rate 2, "
                 "beta 0.002 (%s)\n",
       swm::methodName(this->Method).c_str());
-    vtkSmartPointer<vtkPolyData> full =
-      readMesh((std::filesystem::path(data) / "bunny_closed_34835v.off").string());
-    vtkSmartPointer<vtkPolyData> bunny = applyAttack(full, { simplifyTo(full, 13990) }, 1);
     const Watermarked b = embed(bunny, 310, 34, "bunny key", "0x5ca1ab1e", 2, 0.002, this->Threads,
       PaperChannelCode, this->Method);
     const auto read =
@@ -246,6 +246,10 @@ PaperResults runPaper(const Settings& settings)
     horse = readMesh(settings.horse);
     domain = applyAttack(horse, { simplifyTo(horse, 8485) }, 1);
   }
+  // The bunny of Fig. 7, made once for both methods.
+  vtkSmartPointer<vtkPolyData> full =
+    readMesh((std::filesystem::path(settings.data) / "bunny_closed_34835v.off").string());
+  vtkSmartPointer<vtkPolyData> bunny = applyAttack(full, { simplifyTo(full, 13990) }, 1);
   for (const swm::Method method : { swm::Method::SpectralWatermark, swm::Method::Ohbuchi2002 })
   {
     PaperRun paper(settings, method);
@@ -255,7 +259,7 @@ PaperResults runPaper(const Settings& settings)
       std::printf("the paper's Fig. 5 (%s)\n", swm::methodName(method).c_str());
       paper.domain(domain);
     }
-    paper.bunny(settings.data);
+    paper.bunny(bunny);
     results.cases.insert(results.cases.end(), paper.Cases.begin(), paper.Cases.end());
     results.domain.insert(results.domain.end(), paper.Domain.begin(), paper.Domain.end());
   }

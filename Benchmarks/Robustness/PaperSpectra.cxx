@@ -35,9 +35,8 @@ SpectrumTiming timeSpectrum(const std::string& table, const std::string& meshNam
   t.mesh = meshName;
   t.vertices = kirchhoff.rows();
   t.pairs = std::min<long long>(pairs, t.vertices - 1);
-  // The automatic solver is timed as the solver it chooses, and named by it.
-  const auto* automatic = dynamic_cast<const swm::AutomaticSpectrumSolver*>(&solver);
-  const swm::SpectrumSolver& used = automatic ? automatic->choice(t.vertices, t.pairs) : solver;
+  // A solver that chooses is timed as the one it chooses, and named by it.
+  const swm::SpectrumSolver& used = solver.solverFor(t.vertices, t.pairs);
   t.solver = used.name();
   const auto start = Clock::now();
   const swm::Spectrum spectrum = used.lowest(kirchhoff, t.pairs);
@@ -59,10 +58,7 @@ std::vector<SpectrumTiming> runPaperSpectra(const Settings& settings)
   vtkSmartPointer<vtkPolyData> full =
     readMesh((std::filesystem::path(settings.data) / "bunny_closed_34835v.off").string());
   const auto simplified = [&](double vertices)
-  {
-    const double ratio = 1.0 - vertices / static_cast<double>(full->GetNumberOfPoints());
-    return applyAttack(full, { { "simplify", { { "ratio", exactText(ratio) } } } }, 1);
-  };
+  { return applyAttack(full, { simplifyTo(full, vertices) }, 1); };
   // Table 1: every pair of the smallest mesh but the highest (a partial solver needs fewer
   // pairs than rows), by a dense solver (Eigen's Householder tridiagonalisation and implicit
   // QR; the paper's was Householder and Jacobi) and by ours.

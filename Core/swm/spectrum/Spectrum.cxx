@@ -269,7 +269,7 @@ bool wantsDense(Index n, Index count)
 
 } // namespace
 
-const SpectrumSolver& AutomaticSpectrumSolver::choice(Index n, Index count) const
+const SpectrumSolver& AutomaticSpectrumSolver::solverFor(Index n, Index count) const
 {
   static const DenseSpectrumSolver dense;
   static const SlicedSpectrumSolver sliced;

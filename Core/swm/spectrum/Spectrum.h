@@ -64,6 +64,14 @@ public:
 
   /// A short name of the method, for error messages and benchmark reports.
   virtual const char* name() const = 0;
+  /// The solver that computes `count` pairs of an n-row matrix: this one, or the one a solver
+  /// that chooses (AutomaticSpectrumSolver) would use; for timing and naming it.
+  virtual const SpectrumSolver& solverFor(Index n, Index count) const
+  {
+    (void)n;
+    (void)count;
+    return *this;
+  }
 
 protected:
   /// At least the `count` lowest eigenpairs of K, in any order and orientation.
@@ -144,9 +152,9 @@ class AutomaticSpectrumSolver : public SpectrumSolver
 public:
   const char* name() const override { return "automatic"; }
 
-  /// The solver it uses for `count` pairs of an n-row matrix: dense when n <= 400 or the
-  /// Krylov space of 2 count + 20 vectors would reach n, spectrum slicing otherwise.
-  const SpectrumSolver& choice(Index n, Index count) const;
+  /// Dense when n <= 400 or the Krylov space of 2 count + 20 vectors would reach n, spectrum
+  /// slicing otherwise.
+  const SpectrumSolver& solverFor(Index n, Index count) const override;
 
 protected:
   Spectrum compute(const SparseMatrix& kirchhoff, Index count) const override;
