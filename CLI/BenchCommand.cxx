@@ -85,10 +85,11 @@ void runBench(BenchOptions& options)
     s.paper = s.grid = s.null = s.timing = false;
     for (const std::string& part : options.only)
     {
-      (part == "paper"     ? s.paper
-          : part == "grid" ? s.grid
-          : part == "null" ? s.null
-                           : s.timing) = true;
+      (part == "paper"         ? s.paper
+          : part == "grid"     ? s.grid
+          : part == "null"     ? s.null
+          : part == "ablation" ? s.ablation
+                               : s.timing) = true;
     }
   }
   else if (s.quick)
@@ -102,6 +103,10 @@ void runBench(BenchOptions& options)
     {
       s.models = { s.models.back() };
     }
+  }
+  if (options.seedsGiven)
+  {
+    s.ablationSeeds = s.seeds;
   }
   if (s.quick && !options.seedsGiven)
   {
@@ -151,8 +156,10 @@ void addBenchCommand(CLI::App& app)
     "The paper's experiments, and the grid on one small model and one seed (minutes)");
   command
     ->add_option("--only", options->only,
-      "Run only some parts: paper, grid, null (unmarked meshes read with the right key), timing")
-    ->check(CLI::IsMember({ "paper", "grid", "null", "timing" }));
+      "Run only some parts: paper, grid, null (unmarked meshes read with the right key), timing, "
+      "ablation (each departure from the paper against the paper's choice, on 3 seeds unless "
+      "--seeds is given; hours, and never run unless asked for)")
+    ->check(CLI::IsMember({ "paper", "grid", "null", "timing", "ablation" }));
   command->add_option("--attacks", s.attacks,
     "Only these attacks of the grid and the null part, each as its family and level, as the "
     "report names them (\"cropping 50%\", \"subdivision Loop\")");

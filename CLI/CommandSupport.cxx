@@ -13,6 +13,7 @@
 #include "vtkSpectralWatermarkEmbed.h"
 #include "vtkWatermarkPatchFilter.h"
 
+#include "swm/Departures.h"
 #include "swm/Method.h"
 #include "swm/Types.h"
 #include "swm/watermark/ChannelCode.h"
@@ -257,8 +258,17 @@ void PatchOptions::configure(vtkWatermarkPatchFilter* filter) const
   }
 }
 
-void addPresetOption(CLI::App* command, std::string& preset, const std::string& what)
+void addPresetOption(
+  CLI::App* command, std::string& preset, std::string& paperChoices, const std::string& what)
 {
+  std::string names;
+  for (const swm::Departure departure : swm::allDepartures())
+  {
+    names += (names.empty() ? "" : ", ") + swm::departureName(departure);
+  }
+  command->add_option("--paper-choices", paperChoices,
+    "Follow the paper in these choices only, separated by commas (the README's departures): " +
+      names);
   command->add_option("--preset", preset, what)
     ->check(CLI::IsMember({ swm::methodName(swm::Method::SpectralWatermark),
                             swm::methodName(swm::Method::Ohbuchi2002) },

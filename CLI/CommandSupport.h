@@ -110,10 +110,12 @@ struct PatchOptions
 };
 
 /**
- * The `--preset NAME` option (spectralwatermark or ohbuchi2002, see swm::Method) into `preset`.
- * `what` says what it does for this command.
+ * The `--preset NAME` option (spectralwatermark or ohbuchi2002, see swm::Method) into `preset`,
+ * and `--paper-choices LIST` (departure names, see swm::Departure) into `paperChoices`, the
+ * filters' PaperChoices. `what` says what the preset does for this command.
  */
-void addPresetOption(CLI::App* command, std::string& preset, const std::string& what);
+void addPresetOption(
+  CLI::App* command, std::string& preset, std::string& paperChoices, const std::string& what);
 
 /// The filters' `Method` value of a preset name: -1 (from the reference) for an empty one.
 int presetMethod(const std::string& preset);

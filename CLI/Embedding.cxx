@@ -60,7 +60,7 @@ void EmbedSettings::addTo(CLI::App* command)
     "convolutional code with soft Viterbi decoding over the same coefficients (chip rate 3 or "
     "more); automatic takes the code when the band holds it; not used with --preset "
     "ohbuchi2002");
-  addPresetOption(command, this->preset,
+  addPresetOption(command, this->preset, this->paperChoices,
     "Whose choices: spectralwatermark, or ohbuchi2002 for the paper as written (contiguous "
     "chips, one sequence for the three axes, plain synthesis, the band from coefficient 0, both "
     "seeds as patch centres); the reference records it");
@@ -77,6 +77,7 @@ Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::stri
   patches->SetInputData(mesh);
   settings.patches.configure(patches);
   patches->SetMethod(presetMethod(settings.preset));
+  patches->SetPaperChoices(settings.paperChoices.c_str());
   auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
   embed->SetInputConnection(patches->GetOutputPort());
   embed->SetKey(key.c_str());
@@ -86,6 +87,7 @@ Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::stri
   embed->SetChipRate(settings.chipRate);
   embed->SetBandStart(settings.bandStart);
   embed->SetMethod(presetMethod(settings.preset));
+  embed->SetPaperChoices(settings.paperChoices.c_str());
   embed->SetChannelCode(channelCodeProperty(settings.code));
   embed->SetNumberOfThreads(settings.threads);
   update(embed);

@@ -34,6 +34,7 @@ struct EmbedSettings
   int chipRate;
   int bandStart;
   std::string preset;
+  std::string paperChoices;
   std::string code;
   int threads = 0;
 

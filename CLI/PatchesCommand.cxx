@@ -30,6 +30,7 @@ struct PatchesOptions
   std::string output;
   PatchOptions patches;
   std::string preset = swm::methodName(swm::Method::SpectralWatermark);
+  std::string paperChoices;
   bool force = false;
 };
 
@@ -49,6 +50,7 @@ void runPatches(const PatchesOptions& options)
   patches->SetInputData(mesh);
   options.patches.configure(patches);
   patches->SetMethod(presetMethod(options.preset));
+  patches->SetPaperChoices(options.paperChoices.c_str());
   update(patches);
   vtkPolyData* output = patches->GetOutput();
   writeMesh(output, options.output, options.force, { options.input });
@@ -87,7 +89,7 @@ void addPatchesCommand(CLI::App& app)
   command->add_option("OUTPUT", options->output, "Partitioned mesh to write (.vtp or .vtk)")
     ->required();
   options->patches.addTo(command);
-  addPresetOption(command, options->preset,
+  addPresetOption(command, options->preset, options->paperChoices,
     "Whose layout: spectralwatermark, or ohbuchi2002, where both --seeds are the first two "
     "patch centres and their distance is the lattice spacing");
   command->add_flag("--force", options->force, "Replace OUTPUT if it exists");

@@ -56,6 +56,7 @@ vtkSmartPointer<vtkPolyData> aligned(
   align->SetReferenceData(reference);
   align->SetAlignPerPatch(options.alignPerPatch);
   align->SetMethod(presetMethod(options.preset));
+  align->SetPaperChoices(options.paperChoices.c_str());
   align->SetNumberOfThreads(options.threads);
   if (!options.initialTransform.empty())
   {
@@ -128,7 +129,7 @@ void ReadSettings::addTo(CLI::App* command)
       "Largest false-alarm probability at which a watermark counts as detected")
     ->capture_default_str()
     ->check(CLI::Range(0.0, 1.0));
-  addPresetOption(command, this->preset,
+  addPresetOption(command, this->preset, this->paperChoices,
     "The method the reference was made with; by default the one it records (naming the other "
     "fails)");
   command->add_option("--threads", this->threads, "Threads; 0 uses all cores")
@@ -178,6 +179,7 @@ vtkSmartPointer<vtkPolyData> readWatermark(vtkPolyData* suspect, vtkPolyData* re
   }
   extract->SetFalseAlarmThreshold(settings.threshold);
   extract->SetMethod(presetMethod(settings.preset));
+  extract->SetPaperChoices(settings.paperChoices.c_str());
   extract->SetNumberOfThreads(settings.threads);
   update(extract);
   steps.extractSeconds = secondsSince(start);

@@ -38,6 +38,7 @@ struct ReadSettings
   bool noResample = false;
   bool alignPerPatch = false;
   std::string preset;
+  std::string paperChoices;
   std::vector<double> initialTransform;
   double searchRadius;
 

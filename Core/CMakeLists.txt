@@ -3,6 +3,7 @@
 # The VTK-free core, grouped by what the pipeline does. It is one shared library, so that the
 # VTK modules, the command-line program and the tests of one process share one copy of it.
 add_library(swm_core SHARED
+  swm/Departures.cxx
   swm/Method.cxx
   swm/Parallel.cxx
   swm/alignment/Alignment.cxx

@@ -37,18 +37,21 @@ const char* const AlphaName = "WatermarkAlpha";
 const char* const MethodName = "WatermarkMethod";
 const char* const ChecksumBitsName = "WatermarkChecksumBits";
 const char* const ChannelCodeName = "WatermarkChannelCode";
+const char* const DeparturesName = "WatermarkDepartures";
 
 /// Whether a format version records WatermarkMethod.
 bool recordsMethod(double version)
 {
   return version == ReferenceFormatVersionWithMethod ||
-    version == ReferenceFormatVersionWithChecksum || version == ReferenceFormatVersionWithCode;
+    version == ReferenceFormatVersionWithChecksum || version == ReferenceFormatVersionWithCode ||
+    version == ReferenceFormatVersionWithDepartures;
 }
 
 /// Whether a format version records WatermarkChecksumBits.
 bool recordsChecksum(double version)
 {
-  return version == ReferenceFormatVersionWithChecksum || version == ReferenceFormatVersionWithCode;
+  return version == ReferenceFormatVersionWithChecksum ||
+    version == ReferenceFormatVersionWithCode || version == ReferenceFormatVersionWithDepartures;
 }
 
 void addInteger(vtkFieldData* fieldData, const char* name, vtkIdType value)
@@ -95,28 +98,36 @@ bool wholeNumber(double value)
 const char* const ReferenceFieldNames[] = { "PatchCenterIds", "PatchSizes",
   "WatermarkFormatVersion", "WatermarkMessageLength", "WatermarkChipRate", "WatermarkBandStart",
   "WatermarkBandLength", "WatermarkStrength", "WatermarkAlpha", "WatermarkMethod",
-  "WatermarkChecksumBits", "WatermarkChannelCode" };
+  "WatermarkChecksumBits", "WatermarkChannelCode", "WatermarkDepartures" };
 const int NumberOfReferenceFieldNames =
   static_cast<int>(sizeof(ReferenceFieldNames) / sizeof(ReferenceFieldNames[0]));
 
-void writeReferenceFields(vtkFieldData* fieldData, const WatermarkLayout& layout, double strength)
+void writeReferenceFields(
+  vtkFieldData* fieldData, const WatermarkLayout& layout, Method method, double strength)
 {
-  const int version = layout.code != ChannelCode::Repetition ? ReferenceFormatVersionWithCode
-    : layout.checksumBits > 0                                ? ReferenceFormatVersionWithChecksum
-    : layout.method != Method::SpectralWatermark             ? ReferenceFormatVersionWithMethod
-                                                             : ReferenceFormatVersion;
+  const Departures departures = layout.departures.layoutPart();
+  const int version = departures != Departures::of(method).layoutPart()
+    ? ReferenceFormatVersionWithDepartures
+    : layout.code != ChannelCode::Repetition ? ReferenceFormatVersionWithCode
+    : layout.checksumBits > 0                ? ReferenceFormatVersionWithChecksum
+    : method != Method::SpectralWatermark    ? ReferenceFormatVersionWithMethod
+                                             : ReferenceFormatVersion;
   addInteger(fieldData, FormatVersionName, version);
   if (recordsMethod(version))
   {
-    addInteger(fieldData, MethodName, static_cast<int>(layout.method));
+    addInteger(fieldData, MethodName, static_cast<int>(method));
   }
   if (recordsChecksum(version))
   {
     addInteger(fieldData, ChecksumBitsName, layout.checksumBits);
   }
-  if (version == ReferenceFormatVersionWithCode)
+  if (version >= ReferenceFormatVersionWithCode)
   {
     addInteger(fieldData, ChannelCodeName, static_cast<int>(layout.code));
+  }
+  if (version == ReferenceFormatVersionWithDepartures)
+  {
+    addInteger(fieldData, DeparturesName, static_cast<int>(departures.mask()));
   }
   addInteger(fieldData, MessageLengthName, layout.messageLength);
   addInteger(fieldData, ChipRateName, layout.chipRate);
@@ -193,6 +204,8 @@ bool readMethod(vtkPolyData* reference, Method& method, std::string& error)
   }
   const double v = version->GetTuple1(0);
   const bool known = value == static_cast<double>(static_cast<int>(Method::Ohbuchi2002)) ||
+    (v == ReferenceFormatVersionWithDepartures &&
+      value == static_cast<double>(static_cast<int>(Method::SpectralWatermark))) ||
     (recordsChecksum(v) &&
       value == static_cast<double>(static_cast<int>(Method::SpectralWatermark)));
   if (!known)
@@ -236,12 +249,50 @@ bool resolveMethod(int property, vtkPolyData* reference, Method& method, std::st
 namespace
 {
 
+/// The departures a reference records: its method's preset before format version 5, and at 5
+/// its layout's (the patches' part of the preset does not matter to extraction).
+bool readDepartures(
+  vtkFieldData* fields, double version, Method method, Departures& departures, std::string& error)
+{
+  departures = Departures::of(method);
+  if (version != ReferenceFormatVersionWithDepartures)
+  {
+    if (fields->GetArray(DeparturesName))
+    {
+      error = "the reference records departures but not format version " +
+        std::to_string(ReferenceFormatVersionWithDepartures) + ": it is damaged";
+      return false;
+    }
+    return true;
+  }
+  double value = 0.0;
+  if (!scalar(fields, DeparturesName, value, error))
+  {
+    return false;
+  }
+  const double layoutMask = static_cast<double>(Departures::all().layoutPart().mask());
+  if (!wholeNumber(value) || value < 0.0 || value > layoutMask ||
+    (static_cast<unsigned>(value) & ~Departures::all().layoutPart().mask()) != 0u)
+  {
+    std::ostringstream text;
+    text << "the reference records the departures " << value
+         << ", which name choices this build does not know";
+    error = text.str();
+    return false;
+  }
+  const Departures patches = Departures::of(method);
+  departures = Departures::fromMask(static_cast<unsigned>(value))
+                 .with(Departure::PatchPartition, patches.has(Departure::PatchPartition))
+                 .with(Departure::SeedDirection, patches.has(Departure::SeedDirection));
+  return true;
+}
+
 /// The code a reference records: repetition before format version 4.
 bool readChannelCode(
   vtkFieldData* fields, double version, WatermarkLayout& layout, std::string& error)
 {
   layout.code = ChannelCode::Repetition;
-  if (version != ReferenceFormatVersionWithCode)
+  if (version < ReferenceFormatVersionWithCode)
   {
     if (fields->GetArray(ChannelCodeName))
     {
@@ -256,8 +307,13 @@ bool readChannelCode(
   {
     return false;
   }
+  const bool repetition = value == static_cast<double>(static_cast<int>(ChannelCode::Repetition));
+  if (repetition && version == ReferenceFormatVersionWithDepartures)
+  {
+    return true;
+  }
   if (value != static_cast<double>(static_cast<int>(ChannelCode::Convolutional)) ||
-    layout.method != Method::SpectralWatermark)
+    !layout.departures.has(Departure::ChannelCode))
   {
     std::ostringstream text;
     text << "the reference records the channel code " << value
@@ -284,11 +340,13 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   {
     std::ostringstream text;
     text << "the reference has format version " << version << ", and this build reads versions "
-         << ReferenceFormatVersion << " to " << ReferenceFormatVersionWithCode;
+         << ReferenceFormatVersion << " to " << ReferenceFormatVersionWithDepartures;
     error = text.str();
     return false;
   }
-  if (!readMethod(reference, info.layout.method, error))
+  Method method = Method::SpectralWatermark;
+  if (!readMethod(reference, method, error) ||
+    !readDepartures(fields, version, method, info.layout.departures, error))
   {
     return false;
   }
@@ -330,7 +388,8 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   }
   if (!wholeNumber(messageLength) || !wholeNumber(chipRate) || !wholeNumber(bandStart) ||
     messageLength < 1 || chipRate < 1 ||
-    bandStart < (info.layout.method == Method::Ohbuchi2002 ? 0 : 1) || !(alpha > 0.0) ||
+    bandStart < (info.layout.departures.has(Departure::BandSkipsConstant) ? 1 : 0) ||
+    !(alpha > 0.0) || (checksumBits > 0 && !info.layout.departures.has(Departure::Checksum)) ||
     !(strength > 0.0) || bandLength != (messageLength + checksumBits) * chipRate ||
     bandLength < static_cast<double>(channelLength(
                    info.layout.code, static_cast<Index>(messageLength + checksumBits))) ||
@@ -351,6 +410,62 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
     error = "the reference is damaged: " + patchError;
     return false;
   }
+  return true;
+}
+
+bool presetDepartures(
+  Method method, const char* paperChoices, Departures& departures, std::string& error)
+{
+  try
+  {
+    departures = withPaperChoices(Departures::of(method), paperChoices ? paperChoices : "");
+  }
+  catch (const Error& e)
+  {
+    error = std::string("PaperChoices: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
+bool resolveDepartures(int property, const char* paperChoices, vtkPolyData* reference,
+  Departures& departures, std::string& error)
+{
+  Method method = Method::SpectralWatermark;
+  if (!resolveMethod(property, reference, method, error))
+  {
+    return false;
+  }
+  vtkFieldData* fields = reference->GetFieldData();
+  vtkDataArray* version = fields ? fields->GetArray(FormatVersionName) : nullptr;
+  departures = Departures::of(method);
+  if (version && version->GetNumberOfTuples() == 1 &&
+    !readDepartures(fields, version->GetTuple1(0), method, departures, error))
+  {
+    return false;
+  }
+  Departures chosen = departures;
+  try
+  {
+    chosen = withPaperChoices(departures, paperChoices ? paperChoices : "");
+  }
+  catch (const Error& e)
+  {
+    error = std::string("PaperChoices: ") + e.what();
+    return false;
+  }
+  // The layout's choices are made at embedding: reading them otherwise would misread the chips.
+  for (const Departure d : { Departure::ChipInterleaving, Departure::ChipsPerAxis,
+         Departure::BandSkipsConstant, Departure::Checksum, Departure::ChannelCode })
+  {
+    if (version && departures.has(d) && !chosen.has(d))
+    {
+      error = "PaperChoices names " + departureName(d) +
+        ", which the reference's layout departs from: it is chosen at embedding";
+      return false;
+    }
+  }
+  departures = chosen;
   return true;
 }
 

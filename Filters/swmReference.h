@@ -32,6 +32,12 @@ constexpr int ReferenceFormatVersionWithChecksum = 3;
 /// repetition: it adds `WatermarkChannelCode` to version 3, and builds that predate codes
 /// refuse it rather than read the code's channel bits as the payload.
 constexpr int ReferenceFormatVersionWithCode = 4;
+/// Format of a reference whose layout follows the paper in some choices and departs from it in
+/// others (see swm::Departure), as the benchmark's ablation makes them: it records
+/// `WatermarkMethod` (the preset it started from), `WatermarkChecksumBits`,
+/// `WatermarkChannelCode` and `WatermarkDepartures` (swm::Departures::mask() of the layout's).
+/// A reference that follows one preset exactly keeps its earlier version.
+constexpr int ReferenceFormatVersionWithDepartures = 5;
 
 /// The names of everything the embedding adds: the published mesh must carry none of them.
 extern const char* const PatchIdName;
@@ -49,8 +55,10 @@ struct ReferenceInfo
   std::vector<Index> centers;
 };
 
-/// Writes the layout and the strength as field data, with the format version.
-void writeReferenceFields(vtkFieldData* fieldData, const WatermarkLayout& layout, double strength);
+/// Writes the layout, the preset it started from and the strength as field data, with the
+/// format version.
+void writeReferenceFields(
+  vtkFieldData* fieldData, const WatermarkLayout& layout, Method method, double strength);
 
 /// Reads the patches (PatchId, PatchCenterIds) of a mesh; false with `error` set when they are
 /// missing or inconsistent.
@@ -71,6 +79,23 @@ bool readMethod(vtkPolyData* reference, Method& method, std::string& error);
  * another method than the property names, so that a reference is never read with the other.
  */
 bool resolveMethod(int property, vtkPolyData* reference, Method& method, std::string& error);
+
+/// The departures of `method`'s preset less the paper choices that `paperChoices` names (a
+/// filter's PaperChoices, see swm::withPaperChoices()); false with `error` set for an unknown
+/// name.
+bool presetDepartures(
+  Method method, const char* paperChoices, Departures& departures, std::string& error);
+
+/**
+ * The departures a filter follows (see swm::Departure): those the reference records (its
+ * layout's, with the rest of its method's preset), or the preset of the filter's `Method` for a
+ * mesh that is not a reference, less the paper choices that `paperChoices` names (see
+ * swm::withPaperChoices()). False with `error` set as resolveMethod() does, for an unknown name,
+ * and for a paper choice of the layout that the reference departs from: those are made at
+ * embedding.
+ */
+bool resolveDepartures(int property, const char* paperChoices, vtkPolyData* reference,
+  Departures& departures, std::string& error);
 
 /// Removes every array the embedding adds from the mesh's point and field data.
 void removeWatermarkArrays(vtkPolyData* mesh);

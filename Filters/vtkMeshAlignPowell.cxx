@@ -129,14 +129,14 @@ int vtkMeshAlignPowell::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return 0;
   }
-  swm::Method method = swm::Method::SpectralWatermark;
+  swm::Departures departures = swm::Departures::all();
   std::string error;
-  if (!swm::bridge::resolveMethod(this->Method, reference, method, error))
+  if (!swm::bridge::resolveDepartures(
+        this->Method, this->PaperChoices, reference, departures, error))
   {
     return this->Fail(error);
   }
-  const bool paper = method == swm::Method::Ohbuchi2002;
-  const bool perPatch = this->AlignPerPatch || paper;
+  const bool perPatch = this->AlignPerPatch || !departures.has(swm::Departure::GlobalAlignment);
   swm::bridge::ReferenceInfo patches;
   if (perPatch && !swm::bridge::readPatches(reference, patches, error))
   {
@@ -153,8 +153,9 @@ int vtkMeshAlignPowell::RequestData(vtkInformation* vtkNotUsed(request),
   options.trimFraction = this->TrimFraction;
   options.searchRadius = this->SearchRadius;
   options.alignPerPatch = perPatch;
-  options.objective = paper ? swm::AlignmentOptions::Objective::Equation9
-                            : swm::AlignmentOptions::Objective::TrimmedSquares;
+  options.objective = departures.has(swm::Departure::TrimmedSquares)
+    ? swm::AlignmentOptions::Objective::TrimmedSquares
+    : swm::AlignmentOptions::Objective::Equation9;
   const swm::TriangleBVH suspectSurface(suspectMesh.points, suspectMesh.polygons);
   const swm::TriangleBVH referenceSurface(referenceMesh.points, referenceMesh.polygons);
   const swm::AlignmentResult result = swm::alignSurfaces(suspectMesh, suspectSurface, referenceMesh,
@@ -167,6 +168,11 @@ int vtkMeshAlignPowell::RequestData(vtkInformation* vtkNotUsed(request),
 }
 
 //------------------------------------------------------------------------------
+vtkMeshAlignPowell::~vtkMeshAlignPowell()
+{
+  this->SetPaperChoices(nullptr);
+}
+
 void vtkMeshAlignPowell::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -186,4 +192,5 @@ void vtkMeshAlignPowell::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SearchRadius: " << this->SearchRadius << "\n";
   os << indent << "AlignPerPatch: " << (this->AlignPerPatch ? "On" : "Off") << "\n";
   os << indent << "Method: " << this->Method << "\n";
+  os << indent << "PaperChoices: " << (this->PaperChoices ? this->PaperChoices : "(none)") << "\n";
 }

@@ -171,9 +171,21 @@ public:
   vtkGetMacro(Method, int);
   ///@}
 
+  ///@{
+  /**
+   * Choices in which to follow the paper rather than the Method: swm::departureName()s
+   * separated by commas, e.g. "chip-interleaving,synthesis-window" (see swm::Departure and the
+   * README's table). Empty (the default) for none. Trimmed-squares (the paper's eq. 9 by PRAXIS
+   * instead) and global-alignment (a fit per patch) are this filter's. The benchmark's ablation
+   * turns each departure off this way.
+   */
+  vtkSetStringMacro(PaperChoices);
+  vtkGetStringMacro(PaperChoices);
+  ///@}
+
 protected:
   vtkMeshAlignPowell();
-  ~vtkMeshAlignPowell() override = default;
+  ~vtkMeshAlignPowell() override;
 
   /**
    * Aligns the suspect to the reference (see the class description).
@@ -196,6 +208,7 @@ protected:
   double TrimFraction;
   double SearchRadius;
   bool AlignPerPatch;
+  char* PaperChoices = nullptr;
   int Method = METHOD_FROM_REFERENCE;
   ///@}
 

@@ -85,13 +85,13 @@ void writePublished(vtkPolyData* input, const std::vector<swm::Point3>& moved, v
 }
 
 /// The reference: the original mesh with its patches and the layout, never the key.
-void writeReference(
-  vtkPolyData* input, const swm::WatermarkLayout& layout, double strength, vtkPolyData* output)
+void writeReference(vtkPolyData* input, const swm::WatermarkLayout& layout, swm::Method method,
+  double strength, vtkPolyData* output)
 {
   output->ShallowCopy(input);
   auto fields = vtkSmartPointer<vtkFieldData>::New();
   fields->ShallowCopy(input->GetFieldData());
-  swm::bridge::writeReferenceFields(fields, layout, strength);
+  swm::bridge::writeReferenceFields(fields, layout, method, strength);
   output->SetFieldData(fields);
 }
 
@@ -107,6 +107,7 @@ vtkSpectralWatermarkEmbed::vtkSpectralWatermarkEmbed()
 //------------------------------------------------------------------------------
 vtkSpectralWatermarkEmbed::~vtkSpectralWatermarkEmbed()
 {
+  this->SetPaperChoices(nullptr);
   this->SetMessage(nullptr);
 }
 
@@ -141,13 +142,17 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   swm::WatermarkLayout layout;
   layout.messageLength = static_cast<swm::Index>(message.size());
   layout.chipRate = this->ChipRate;
-  layout.method =
+  const swm::Method method =
     this->Method == METHOD_OHBUCHI2002 ? swm::Method::Ohbuchi2002 : swm::Method::SpectralWatermark;
+  if (!swm::bridge::presetDepartures(method, this->PaperChoices, layout.departures, error))
+  {
+    return this->Fail(error);
+  }
   // The paper's eq. 4 indexes the band from the first coefficient, the constant eigenvector.
-  layout.bandStart = layout.method == swm::Method::Ohbuchi2002 ? 0 : this->BandStart;
+  layout.bandStart = layout.departures.has(swm::Departure::BandSkipsConstant) ? this->BandStart : 0;
   // A checksum after the message lets extraction tell a correct message from one with errors;
   // the paper's payload is the message alone.
-  layout.checksumBits = layout.method == swm::Method::Ohbuchi2002 ? 0 : swm::ChecksumBits;
+  layout.checksumBits = layout.departures.has(swm::Departure::Checksum) ? swm::ChecksumBits : 0;
   const std::vector<std::vector<swm::Index>> patchVertices =
     swm::patchVertexLists(patches.patchIds, static_cast<swm::Index>(patches.centers.size()));
   if (layout.chipRate == 0 && !patchVertices.empty())
@@ -160,8 +165,8 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
     layout.chipRate = swm::automaticChipRate(
       static_cast<swm::Index>(smallest), layout.payloadLength(), layout.bandStart);
   }
-  layout.code =
-    layout.method != swm::Method::Ohbuchi2002 && this->ChannelCode != CHANNEL_CODE_REPETITION
+  layout.code = layout.departures.has(swm::Departure::ChannelCode) &&
+      this->ChannelCode != CHANNEL_CODE_REPETITION
     ? swm::ChannelCode::Convolutional
     : swm::ChannelCode::Repetition;
   if (this->ChannelCode == CHANNEL_CODE_AUTOMATIC && layout.bandLength() < layout.channelLength())
@@ -191,7 +196,7 @@ int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   writePublished(input, result.points, vtkPolyData::GetData(outputVector, 0));
-  writeReference(input, layout, strength, vtkPolyData::GetData(outputVector, 1));
+  writeReference(input, layout, method, strength, vtkPolyData::GetData(outputVector, 1));
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -206,5 +211,6 @@ void vtkSpectralWatermarkEmbed::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetMRMS: " << this->TargetMRMS << "\n";
   os << indent << "BandStart: " << this->BandStart << "\n";
   os << indent << "Method: " << this->Method << "\n";
+  os << indent << "PaperChoices: " << (this->PaperChoices ? this->PaperChoices : "(none)") << "\n";
   os << indent << "ChannelCode: " << this->ChannelCode << "\n";
 }

@@ -26,8 +26,9 @@
  * `WatermarkChipRate`, `WatermarkBandStart`, `WatermarkBandLength`, `WatermarkStrength`,
  * `WatermarkAlpha`, `WatermarkMethod`, `WatermarkChecksumBits` and `WatermarkChannelCode`
  * (format version 4; a repeated payload writes version 3 without the last, and the paper's
- * method, which has no checksum, version 2 without the last two). It never holds the
- * key; the owner keeps it with the key.
+ * method, which has no checksum, version 2 without the last two; a layout that mixes the
+ * presets through PaperChoices writes version 5, with all of them and `WatermarkDepartures`).
+ * It never holds the key; the owner keeps it with the key.
  *
  * The key comes from Key or KeyFile (see vtkSpectralWatermarkKeyedAlgorithm). The same input,
  * key and message give bit-identical outputs, run after run and for any NumberOfThreads.
@@ -117,6 +118,19 @@ public:
   vtkGetMacro(Method, int);
   ///@}
 
+  ///@{
+  /**
+   * Choices in which to follow the paper rather than the Method: swm::departureName()s
+   * separated by commas, e.g. "chip-interleaving,synthesis-window" (see swm::Departure and the
+   * README's table). Empty (the default) for none. The layout's (chip-interleaving, chips-per-axis,
+   * synthesis-window, band-skips-constant, checksum, channel-code) are this filter's, and the
+   * reference records them (format version 5 when they mix the presets). The benchmark's ablation
+   * turns each departure off this way.
+   */
+  vtkSetStringMacro(PaperChoices);
+  vtkGetStringMacro(PaperChoices);
+  ///@}
+
   /// The channel codes of ChannelCode.
   enum ChannelCodes
   {
@@ -161,6 +175,7 @@ protected:
   double Strength = 0.001;
   double TargetMRMS = 0.0;
   int BandStart = 1;
+  char* PaperChoices = nullptr;
   int Method = METHOD_SPECTRAL_WATERMARK;
   int ChannelCode = CHANNEL_CODE_AUTOMATIC;
   ///@}

@@ -231,6 +231,7 @@ vtkSpectralWatermarkExtract::vtkSpectralWatermarkExtract()
 //------------------------------------------------------------------------------
 vtkSpectralWatermarkExtract::~vtkSpectralWatermarkExtract()
 {
+  this->SetPaperChoices(nullptr);
   this->SetExpectedMessage(nullptr);
 }
 
@@ -295,9 +296,10 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
   {
     return 0;
   }
-  swm::Method method = swm::Method::SpectralWatermark;
+  // The layout's departures are the reference's; extraction may follow the paper in its own.
   if (!swm::bridge::readReference(reference, inputs.info, error) ||
-    !swm::bridge::resolveMethod(this->Method, reference, method, error))
+    !swm::bridge::resolveDepartures(
+      this->Method, this->PaperChoices, reference, inputs.info.layout.departures, error))
   {
     return this->Fail(error);
   }
@@ -316,8 +318,9 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
     inputs.info.patchIds, static_cast<swm::Index>(inputs.info.centers.size()));
 
   // The measurement (the eigen-solves, kept for later suspects), then the key's correlation.
-  const swm::SpectralResidual& residual = this->Cached->residualOf(
-    reference, suspect, inputs, this->RemoveShapeResponse, swm::bridge::execution(this, 0.0, 0.95));
+  const swm::SpectralResidual& residual = this->Cached->residualOf(reference, suspect, inputs,
+    this->RemoveShapeResponse && inputs.info.layout.departures.has(swm::Departure::ShapeResponse),
+    swm::bridge::execution(this, 0.0, 0.95));
   const swm::ChipSequence chips(key.value);
   const swm::ExtractionResult result =
     swm::correlateWatermark(residual, chips, inputs.info.layout, this->FalseAlarmThreshold);
@@ -366,5 +369,6 @@ void vtkSpectralWatermarkExtract::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "RemoveShapeResponse: " << (this->RemoveShapeResponse ? "On" : "Off") << "\n";
   os << indent << "Method: " << this->Method << "\n";
+  os << indent << "PaperChoices: " << (this->PaperChoices ? this->PaperChoices : "(none)") << "\n";
   os << indent << "FalseAlarmThreshold: " << this->FalseAlarmThreshold << "\n";
 }

@@ -134,6 +134,18 @@ public:
   vtkGetMacro(Method, int);
   ///@}
 
+  ///@{
+  /**
+   * Choices in which to follow the paper rather than the Method: swm::departureName()s
+   * separated by commas, e.g. "chip-interleaving,synthesis-window" (see swm::Departure and the
+   * README's table). Empty (the default) for none. Shape-response and patch-weights are this
+   * filter's; the layout's are read from the reference, and naming one the reference departs from
+   * is an error. The benchmark's ablation turns each departure off this way.
+   */
+  vtkSetStringMacro(PaperChoices);
+  vtkGetStringMacro(PaperChoices);
+  ///@}
+
 protected:
   vtkSpectralWatermarkExtract();
   ~vtkSpectralWatermarkExtract() override;
@@ -160,6 +172,7 @@ protected:
   char* ExpectedMessage = nullptr;
   double FalseAlarmThreshold = 1e-6;
   bool RemoveShapeResponse = true;
+  char* PaperChoices = nullptr;
   int Method = METHOD_FROM_REFERENCE;
   ///@}
 

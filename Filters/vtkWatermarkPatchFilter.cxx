@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkWatermarkPatchFilter.h"
 
+#include "swmReference.h"
 #include "swmVTKBridge.h"
 
 #include "swm/mesh/MeshGraph.h"
@@ -47,8 +48,15 @@ int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
   options.maximumNumberOfPatches = this->MaximumNumberOfPatches;
   options.seeds[0] = this->SeedIds[0];
   options.seeds[1] = this->SeedIds[1];
-  options.seedsAreCenters = this->Method == METHOD_OHBUCHI2002;
-  options.partition = this->Method != METHOD_OHBUCHI2002;
+  swm::Departures departures = swm::Departures::all();
+  std::string error;
+  if (!swm::bridge::presetDepartures(
+        static_cast<swm::Method>(this->Method), this->PaperChoices, departures, error))
+  {
+    return this->Fail(error);
+  }
+  options.seedsAreCenters = !departures.has(swm::Departure::SeedDirection);
+  options.partition = departures.has(swm::Departure::PatchPartition);
   const swm::PatchLayout layout = swm::buildPatches(mesh.points, graph, options);
   for (const std::string& warning : layout.warnings)
   {
@@ -72,6 +80,11 @@ int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
 }
 
 //------------------------------------------------------------------------------
+vtkWatermarkPatchFilter::~vtkWatermarkPatchFilter()
+{
+  this->SetPaperChoices(nullptr);
+}
+
 void vtkWatermarkPatchFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -79,4 +92,5 @@ void vtkWatermarkPatchFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfPatches: " << this->MaximumNumberOfPatches << "\n";
   os << indent << "SeedIds: " << this->SeedIds[0] << " " << this->SeedIds[1] << "\n";
   os << indent << "Method: " << this->Method << "\n";
+  os << indent << "PaperChoices: " << (this->PaperChoices ? this->PaperChoices : "(none)") << "\n";
 }

@@ -87,9 +87,21 @@ public:
   vtkGetMacro(Method, int);
   ///@}
 
+  ///@{
+  /**
+   * Choices in which to follow the paper rather than the Method: swm::departureName()s
+   * separated by commas, e.g. "chip-interleaving,synthesis-window" (see swm::Departure and the
+   * README's table). Empty (the default) for none. Patch-partition (discs of PatchSize vertices
+   * instead of a partition) and seed-direction (both seeds as the first two centres) are this
+   * filter's. The benchmark's ablation turns each departure off this way.
+   */
+  vtkSetStringMacro(PaperChoices);
+  vtkGetStringMacro(PaperChoices);
+  ///@}
+
 protected:
   vtkWatermarkPatchFilter();
-  ~vtkWatermarkPatchFilter() override = default;
+  ~vtkWatermarkPatchFilter() override;
 
   /**
    * Lays out and grows the patches (see the class description).
@@ -104,6 +116,7 @@ protected:
   vtkIdType PatchSize = 0;
   vtkIdType MaximumNumberOfPatches = 0;
   vtkIdType SeedIds[2] = { -1, -1 };
+  char* PaperChoices = nullptr;
   int Method = METHOD_SPECTRAL_WATERMARK;
   ///@}
 

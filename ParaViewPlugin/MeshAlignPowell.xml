@@ -71,6 +71,9 @@
         </EnumerationDomain>
         <Documentation>Whose fine step: the one the reference records (the default); this library's (trimmed squared distances from Sobol points, BOBYQA); or the paper's eq. 9 from triangle barycentres, by PRAXIS, per patch. Naming the other method than the reference's fails.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PaperChoices" command="SetPaperChoices" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Choices in which to follow the paper rather than the Method, separated by commas (see the README's table of departures), e.g. chip-interleaving,synthesis-window. This filter's are trimmed-squares (eq. 9 by PRAXIS instead) and global-alignment (a fit per patch). Empty for none.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="AllowScaling" command="SetAllowScaling" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Fit a uniform scale as well as a rotation and translation.</Documentation>

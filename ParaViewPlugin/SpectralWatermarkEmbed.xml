@@ -110,6 +110,9 @@
         </EnumerationDomain>
         <Documentation>Whose choices: this library's (the default) or the paper's as written (contiguous chips, one sequence for the three axes, plain synthesis, the band from coefficient 0). The reference records it; make the patches with the same method.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PaperChoices" command="SetPaperChoices" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Choices in which to follow the paper rather than the Method, separated by commas (see the README's table of departures), e.g. chip-interleaving,synthesis-window. The layout's choices are this filter's (chip-interleaving, chips-per-axis, synthesis-window, band-skips-constant, checksum, channel-code); the reference records them. Empty for none.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="ChannelCode" command="SetChannelCode" number_of_elements="1" default_values="-1">
         <EnumerationDomain name="enum">
           <Entry value="-1" text="Automatic"/>

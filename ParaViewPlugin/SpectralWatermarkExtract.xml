@@ -102,6 +102,9 @@
         </EnumerationDomain>
         <Documentation>The method the reference records (the default), or one named: naming the other method than the reference's fails, so that a reference is never read with the wrong one.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PaperChoices" command="SetPaperChoices" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Choices in which to follow the paper rather than the Method, separated by commas (see the README's table of departures), e.g. chip-interleaving,synthesis-window. This filter's are shape-response and patch-weights; the layout's come from the reference. Empty for none.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="NumberOfThreads"
                          command="SetNumberOfThreads"
                          number_of_elements="1"

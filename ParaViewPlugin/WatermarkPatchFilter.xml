@@ -70,6 +70,9 @@
         </EnumerationDomain>
         <Documentation>With Ohbuchi2002 and Seed Ids set, both seeds are the centres of the first two patches and their distance is the lattice spacing, as in the paper.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PaperChoices" command="SetPaperChoices" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Choices in which to follow the paper rather than the Method, separated by commas (see the README's table of departures), e.g. chip-interleaving,synthesis-window. This filter's are patch-partition (discs instead) and seed-direction (both seeds as centres). Empty for none.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Watermarking"/>
       </Hints>

@@ -21,6 +21,7 @@ add_executable(swmCoreTests
   Core/TestChannelCode.cxx
   Core/TestChannelMeasurement.cxx
   Core/TestChipSequence.cxx
+  Core/TestDepartures.cxx
   Core/TestDijkstra.cxx
   Core/TestEmbedding.cxx
   Core/TestExtraction.cxx

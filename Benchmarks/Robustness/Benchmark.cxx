@@ -18,7 +18,7 @@ const std::vector<std::string>& reportFiles()
 {
   static const std::vector<std::string> files = { "benchmark.md", "results.csv", "trials.csv",
     "embeddings.csv", "null.csv", "summary.json", "timing.json", "paper.md", "paper.csv",
-    "paper_spectra.csv", "paper_fig5.csv" };
+    "paper_spectra.csv", "paper_fig5.csv", "ablation.md", "ablation.csv", "ablation_summary.csv" };
   return files;
 }
 
@@ -51,6 +51,11 @@ int runBenchmark(const Settings& settings)
   {
     std::printf("== timings\n");
     results.timing = runTiming(settings);
+  }
+  if (settings.ablation)
+  {
+    std::printf("== the ablation: each departure against the paper's choice\n");
+    writeAblationReport(settings, runAblation(settings));
   }
   writeReport(settings, results);
   std::printf("benchmark finished in %.0f s\n", since(start));

@@ -9,6 +9,8 @@ configure_file(Literature.cxx.in "${CMAKE_CURRENT_BINARY_DIR}/Literature.cxx" @O
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${swm_literature_file}")
 
 add_library(swm_bench_robustness STATIC
+  Ablation.cxx
+  AblationReport.cxx
   Attacks.cxx
   BenchSupport.cxx
   Benchmark.cxx

@@ -30,7 +30,7 @@ namespace swmbench
 
 Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatches,
   const std::string& key, const std::string& message, int chipRate, double strength, int threads,
-  int channelCode, swm::Method method)
+  int channelCode, swm::Method method, const EmbedChoice& choice)
 {
   const auto start = Clock::now();
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
@@ -38,8 +38,11 @@ Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatch
   patches->SetPatchSize(patchSize);
   patches->SetMaximumNumberOfPatches(maximumPatches);
   patches->SetMethod(static_cast<int>(method));
+  patches->SetPaperChoices(choice.paperChoices.c_str());
   auto filter = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
   filter->SetMethod(static_cast<int>(method));
+  filter->SetPaperChoices(choice.paperChoices.c_str());
+  filter->SetTargetMRMS(choice.targetMRMS);
   filter->SetInputConnection(patches->GetOutputPort());
   filter->SetKey(key.c_str());
   filter->SetMessage(message.c_str());
@@ -74,10 +77,6 @@ Distortion measure(vtkPolyData* reference, vtkPolyData* distorted, bool perceptu
   return d;
 }
 
-namespace
-{
-
-/// A 64-bit message drawn from the seed, as 0x and 16 hexadecimal digits.
 std::string randomMessage(int seed)
 {
   std::mt19937_64 random(0x5eed0000u + static_cast<unsigned>(seed));
@@ -85,6 +84,9 @@ std::string randomMessage(int seed)
   std::snprintf(text, sizeof(text), "0x%016llx", static_cast<unsigned long long>(random()));
   return text;
 }
+
+namespace
+{
 
 /// The input's points moved `scale` times as far as in `moved`: since the embedding is linear
 /// in its strength, this is the watermark at `scale` times the strength.
@@ -193,6 +195,7 @@ Extraction extractWatermark(vtkPolyData* reference, vtkPolyData* suspect,
     swmcli::ReadSettings read;
     read.threads = threads;
     read.alignPerPatch = alignment.perPatch;
+    read.paperChoices = alignment.paperChoices;
     if (alignment.initialTransform)
     {
       read.initialTransform.assign(

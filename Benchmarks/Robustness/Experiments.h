@@ -9,6 +9,7 @@
 #include "Robustness.h"
 #include "swmAttackTable.h"
 
+#include "swm/Departures.h"
 #include "swm/Method.h"
 
 #include "vtkSmartPointer.h"
@@ -57,6 +58,27 @@ std::vector<GridAttack> selectedAttacks(const Settings& settings);
 /// Quadric simplification of `mesh` to about `vertices` vertices.
 AttackStep simplifyTo(vtkPolyData* mesh, double vertices);
 
+/// Implicit remeshing at the mesh's own resolution: every vertex moved, the connectivity new.
+extern const AttackStep FullRemesh;
+
+/// The paper's remeshing, as near as this project can come to MeshToSS, which fits a
+/// subdivision surface and samples it anew: FullRemesh, then quadric simplification to
+/// `vertices` of the mesh that FullRemesh made, `remeshed`.
+std::vector<AttackStep> remeshTo(vtkPolyData* remeshed, double vertices);
+
+/// A random similarity transform (the attack table's "similarity").
+extern const AttackStep Similarity;
+
+/// A crop of `fraction` of the area.
+AttackStep crop(const char* fraction);
+
+/// The transform that undoes the similarity an attack chain ended with: the paper's manual
+/// coarse alignment, done perfectly. Throws CommandError when the chain ended otherwise.
+std::array<double, 16> undoSimilarity(vtkPolyData* attacked);
+
+/// A 64-bit message drawn from the seed, as 0x and 16 hexadecimal digits.
+std::string randomMessage(int seed);
+
 /// Applies the steps in turn; step k of a random attack draws from seed 16 `seed` + k. Throws
 /// CommandError on failure.
 vtkSmartPointer<vtkPolyData> applyAttack(
@@ -70,11 +92,20 @@ struct Watermarked
   double seconds = 0.0;
 };
 
+/// What an embedding follows besides the method: the paper choices of both filters
+/// (PaperChoices), and an MRMS to scale the strength to (TargetMRMS; 0 keeps the strength).
+struct EmbedChoice
+{
+  std::string paperChoices;
+  double targetMRMS = 0.0;
+};
+
 /// Patches, then the embedding, as `spectral-watermark embed` runs them; PatchSize and ChipRate
 /// 0 choose them from the mesh. Throws CommandError on failure.
 Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatches,
   const std::string& key, const std::string& message, int chipRate, double strength, int threads,
-  int channelCode, swm::Method method = swm::Method::SpectralWatermark);
+  int channelCode, swm::Method method = swm::Method::SpectralWatermark,
+  const EmbedChoice& choice = {});
 
 /// The distortion of a mesh against its original (vtkMeshDistortion).
 struct Distortion
@@ -122,6 +153,8 @@ struct AlignmentChoice
   /// Start the fine step from this suspect-to-reference transform (CoarseMode INITIAL, the
   /// paper's manual coarse alignment) rather than from the moments.
   const std::array<double, 16>* initialTransform = nullptr;
+  /// The align and extract filters' PaperChoices (see swm::Departure).
+  std::string paperChoices;
 };
 
 /// Reuse `extract` across suspects of one reference: it keeps the reference's spectra.
@@ -228,6 +261,32 @@ struct GridResults
   std::vector<Trial> trials;
 };
 GridResults runGrid(const Settings& settings);
+
+/// One case of the ablation, read once with every departure and once with one of them replaced
+/// by the paper's choice.
+struct AblationTrial
+{
+  /// The swm::departureName() replaced by the paper's choice; empty for the default, which has
+  /// every departure.
+  std::string departure;
+  std::string group; ///< the embedding: "Fig. 6 horse", "Fig. 7 bunny", "grid spot", ...
+  std::string attack;
+  int seed = 0;
+  long long vertices = 0; ///< of the suspect
+  double mrms = 0.0;      ///< the watermarked mesh's, against the original
+  double embedSeconds = 0.0;
+  Extraction found;
+};
+
+/// The departures the ablation replaces one at a time (all but seed-direction, which acts only
+/// on seeds given by the user, and no case gives any).
+std::vector<swm::Departure> ablatedDepartures();
+
+/// The ablation: the paper's Fig. 6 and 7 cases and seven cells of the grid at the geometric
+/// protocol's MRMS, on the horse (when given), the bunny and spot, for each of
+/// Settings::ablationSeeds seeds, with the default and with each of ablatedDepartures() replaced
+/// by the paper's choice.
+std::vector<AblationTrial> runAblation(const Settings& settings);
 
 /// An unmarked mesh read with the right key: one model's original under one attack.
 struct NullTrial

@@ -29,6 +29,30 @@ AttackStep simplifyTo(vtkPolyData* mesh, double vertices)
   return { "simplify", { { "ratio", exactText(ratio) } } };
 }
 
+const AttackStep FullRemesh{ "remesh", { { "vertex-ratio", "1" } } };
+
+std::vector<AttackStep> remeshTo(vtkPolyData* remeshed, double vertices)
+{
+  return { FullRemesh, simplifyTo(remeshed, vertices) };
+}
+
+const AttackStep Similarity{ "similarity", {} };
+
+AttackStep crop(const char* fraction)
+{
+  return { "crop", { { "fraction", fraction } } };
+}
+
+std::array<double, 16> undoSimilarity(vtkPolyData* attacked)
+{
+  vtkDataArray* matrix = attacked->GetFieldData()->GetArray("AttackMatrix");
+  if (!matrix)
+  {
+    throw CommandError("the attack chain did not end with a similarity transform");
+  }
+  return swm::inverse(swm::bridge::getMatrix(matrix));
+}
+
 namespace
 {
 
@@ -44,36 +68,6 @@ AttackStep coarseRemeshTo(vtkPolyData* mesh, double vertices)
   const double got =
     static_cast<double>(applyAttack(mesh, { remesh(ratio) }, 1)->GetNumberOfPoints());
   return remesh(got > 0.0 ? ratio * vertices / got : ratio);
-}
-
-/// Implicit remeshing at the mesh's own resolution: every vertex moved, the connectivity new.
-const AttackStep FullRemesh{ "remesh", { { "vertex-ratio", "1" } } };
-
-/// The paper's remeshing, as near as this project can come to MeshToSS, which fits a
-/// subdivision surface and samples it anew: FullRemesh, then quadric simplification to
-/// `vertices` of the mesh that FullRemesh made, `remeshed`.
-std::vector<AttackStep> remeshTo(vtkPolyData* remeshed, double vertices)
-{
-  return { FullRemesh, simplifyTo(remeshed, vertices) };
-}
-
-const AttackStep Similarity{ "similarity", {} };
-
-AttackStep crop(const char* fraction)
-{
-  return { "crop", { { "fraction", fraction } } };
-}
-
-/// The transform that undoes the similarity an attack chain ended with: the paper's manual
-/// coarse alignment, done perfectly.
-std::array<double, 16> undoSimilarity(vtkPolyData* attacked)
-{
-  vtkDataArray* matrix = attacked->GetFieldData()->GetArray("AttackMatrix");
-  if (!matrix)
-  {
-    throw CommandError("the attack chain did not end with a similarity transform");
-  }
-  return swm::inverse(swm::bridge::getMatrix(matrix));
 }
 
 /// What the paper reports for the two cases whose outcome this project quotes (the README's
@@ -146,7 +140,7 @@ public:
     read("Fig. 6", "horse remeshed to 30000, 30% cropped, similarity transform", cropped);
     const std::array<double, 16> manual = undoSimilarity(cropped);
     read("Fig. 6", "the same, started from the similarity undone (the paper's manual alignment)",
-      cropped, { false, &manual });
+      cropped, { false, &manual, "" });
     read("coarse remeshing", "horse remeshed on a coarse grid to 8000 vertices",
       attacked({ coarseRemeshTo(h.mesh, 8000) }, 1));
     read("coarse remeshing", "horse remeshed on a coarse grid to 2000 vertices",
@@ -183,10 +177,10 @@ public:
       std::to_string(cropped->GetNumberOfPoints()) + " vertices, similarity transform";
     read(name, cropped);
     this->Cases.back().paperResult = AllBitsRead;
-    read("the same, aligned patch by patch", cropped, { true, nullptr });
+    read("the same, aligned patch by patch", cropped, { true, nullptr, "" });
     const std::array<double, 16> manual = undoSimilarity(cropped);
     read("the same, started from the similarity undone (the paper's manual alignment)", cropped,
-      { false, &manual });
+      { false, &manual, "" });
   }
 
   /// The paper's Fig. 5: `horse` as one domain, 32 bits, chip rate 15 (480 of the lowest 500

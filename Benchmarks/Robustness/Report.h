@@ -29,6 +29,10 @@ void writeReport(const Settings& settings, const BenchmarkResults& results);
 /// The paper's report: paper.md, and paper.csv, paper_spectra.csv and paper_fig5.csv beside it.
 void writePaperReport(const Settings& settings, const PaperResults& paper);
 
+/// The ablation's report: ablation.md, with ablation.csv (every trial) and ablation_summary.csv
+/// (each departure's totals) beside it.
+void writeAblationReport(const Settings& settings, const std::vector<AblationTrial>& trials);
+
 /// The paper's experiments' outcome per method, for benchmark.md's summary: "The paper's
 /// experiments with the method M: C of N cases read with no bit error." lines, with their
 /// counts in `summary` (ours under plain keys, the paper's method's suffixed with its name).

@@ -49,7 +49,11 @@ struct Settings
   /// Unmarked meshes read with the right key: each model's original under each attack.
   bool null = true;
   bool timing = true;
+  /// Each departure against the paper's choice (hours; only when asked for).
+  bool ablation = false;
   ///@}
+  /// The ablation's seeds: 3, or --seeds when given.
+  int ablationSeeds = 3;
 };
 
 /// The grid's models: each name, and its file among the bundled meshes. The grid runs them all

@@ -9,8 +9,9 @@ namespace swm
 {
 
 /**
- * Which method's choices the pipeline follows: every place where SpectralWatermark departs from
- * Ohbuchi, Mukaiyama and Takahashi (2002) is switched by this one value (see the README's table).
+ * Which method's choices the pipeline follows: a preset of the places where SpectralWatermark
+ * departs from Ohbuchi, Mukaiyama and Takahashi (2002), each of which swm::Departures can also
+ * switch alone (Departures::of(), and the README's table).
  *
  * - SpectralWatermark, the default: chips interleaved across the band, a chip sequence per patch
  *   and axis, windowed synthesis, the band from coefficient 1, the shape response removed

@@ -291,6 +291,29 @@ class CommandLine(unittest.TestCase):
         self.assertIn("--preset", unknown.stderr)
         self.assertFalse(os.path.exists(self.path("x.ply")))
 
+    def test_paper_choices_replace_one_departure_at_a_time(self):
+        out, ref = self.path("mixed.ply"), self.path("mixed_ref.vtp")
+        result = run("embed", BUNNY, out, "--reference", ref, "--key", "cli key",
+                     "--message", "0xdeadbeefcafe", "--patch-size", "500",
+                     "--paper-choices", "band-skips-constant,checksum")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        # The band starts at the constant coefficient 0, and the payload is the message alone.
+        self.assertIn("coefficients 0 to", result.stdout)
+        found = run("extract", out, "--reference", ref, "--key", "cli key", "--no-align",
+                    "--expect", "0xdeadbeefcafe", "--paper-choices", "shape-response")
+        self.assertEqual(found.returncode, 0, found.stderr)
+        self.assertIn("bit errors: 0 of 48", found.stdout)
+        # The layout is the reference's: extraction cannot change it, nor take unknown names.
+        layout = run("extract", out, "--reference", ref, "--key", "cli key", "--no-align",
+                     "--paper-choices", "chip-interleaving")
+        self.assertEqual(layout.returncode, 1)
+        self.assertIn("chosen at embedding", layout.stderr)
+        unknown = run("embed", BUNNY, self.path("y.ply"), "--reference", self.path("y.vtp"),
+                      "--key", "k", "--message", "0x1", "--paper-choices", "windowing")
+        self.assertNotEqual(unknown.returncode, 0)
+        self.assertIn("unknown paper choice 'windowing'", unknown.stderr)
+        self.assertFalse(os.path.exists(self.path("y.ply")))
+
     def test_extract_errors_exit_non_zero(self):
         out, ref = self.embedded()
         bad_expect = run("extract", out, "--reference", ref, "--key", "k", "--no-align",

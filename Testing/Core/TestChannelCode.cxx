@@ -240,7 +240,7 @@ TEST(ChannelCode, TheLayoutRefusesABandTooShortForTheCode)
   }
   layout.chipRate = 3;
   EXPECT_NO_THROW(swm::checkCapacity(layout, patches));
-  layout.method = swm::Method::Ohbuchi2002;
+  layout.departures = swm::Departures::of(swm::Method::Ohbuchi2002);
   layout.bandStart = 0;
   layout.checksumBits = 0;
   EXPECT_THROW(swm::checkCapacity(layout, patches), swm::Error);

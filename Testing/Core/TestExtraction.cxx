@@ -247,7 +247,7 @@ TEST(Extraction, ThePapersMethodRoundTripsWithItsOwnChipsAndDetector)
   // plain synthesis (eq. 7) and the band from the constant coefficient 0.
   const Watermarked& s = scene();
   swm::WatermarkLayout paper = s.layout;
-  paper.method = swm::Method::Ohbuchi2002;
+  paper.departures = swm::Departures::of(swm::Method::Ohbuchi2002);
   paper.bandStart = 0;
   EXPECT_EQ(paper.channelBitOfChip(3), 0);
   EXPECT_EQ(paper.channelBitOfChip(4), 1);

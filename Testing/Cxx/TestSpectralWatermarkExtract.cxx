@@ -1,10 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshAttack.h"
+#include "vtkSpectralWatermarkEmbed.h"
 #include "vtkSpectralWatermarkExtract.h"
+#include "vtkWatermarkPatchFilter.h"
 
 #include "swmFigures.h"
 #include "swmTestSupport.h"
+
+#include "swm/Departures.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -425,7 +429,10 @@ TEST(SpectralWatermarkExtract, BadInputsAreClearErrors)
     vtkIntArray::SafeDownCast(b.reference->GetFieldData()->GetArray("WatermarkFormatVersion"))
       ->GetValue(0),
     4);
-  EXPECT_NE(edited(5, nullptr).find("format version 5"), std::string::npos) << edited(5, nullptr);
+  EXPECT_NE(edited(6, nullptr).find("format version 6"), std::string::npos) << edited(6, nullptr);
+  // Version 5 adds the departures of a layout that mixes the presets.
+  EXPECT_NE(edited(5, nullptr).find("no field WatermarkDepartures"), std::string::npos)
+    << edited(5, nullptr);
   EXPECT_NE(
     edited(4, "WatermarkChannelCode").find("no field WatermarkChannelCode"), std::string::npos);
   EXPECT_NE(
@@ -534,4 +541,89 @@ TEST(SpectralWatermarkExtract, TheConvolutionalCodeRoundTripsAndItsReferenceSays
   ASSERT_EQ(paper.errors, "");
   EXPECT_EQ(paper.reference->GetFieldData()->GetArray("WatermarkChannelCode"), nullptr);
   EXPECT_EQ(swmtest::extract(paper.reference, paper.watermarked, "code key").message, "0xdeadbeef");
+}
+
+TEST(SpectralWatermarkExtract, PaperChoicesAreRecordedAndReadBack)
+{
+  vtkSmartPointer<vtkPolyData> mesh =
+    swmtest::readMesh(swmtest::dataFile("bunny_libigl_3485v.off"));
+  const int ours = vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK;
+  // Two of the layout's choices follow the paper, the rest ours: format version 5 records them.
+  const Embedded mixed = swmtest::embed(mesh, 0, "mixed key", BunnyMessage, 4, 0.001, 0, ours, -1,
+    "chip-interleaving, synthesis-window, patch-partition");
+  ASSERT_EQ(mixed.errors, "");
+  vtkFieldData* fields = mixed.reference->GetFieldData();
+  EXPECT_EQ(fields->GetArray("WatermarkFormatVersion")->GetTuple1(0), 5);
+  const swm::Departures recorded = swm::Departures::all()
+                                     .layoutPart()
+                                     .with(swm::Departure::ChipInterleaving, false)
+                                     .with(swm::Departure::SynthesisWindow, false);
+  EXPECT_EQ(fields->GetArray("WatermarkDepartures")->GetTuple1(0), recorded.mask());
+  EXPECT_EQ(fields->GetArray("WatermarkMethod")->GetTuple1(0), ours);
+  const Extracted found = swmtest::extract(mixed.reference, mixed.watermarked, "mixed key");
+  ASSERT_EQ(found.errors, "");
+  EXPECT_EQ(found.message, BunnyMessage);
+  EXPECT_TRUE(found.verified);
+  // Extraction's own choices may follow the paper too; noise keeps it from being trivial.
+  vtkSmartPointer<vtkPolyData> noisy = attack(mixed.watermarked, vtkMeshAttack::NOISE, 0.001);
+  const Extracted plain = swmtest::extract(mixed.reference, noisy, "mixed key", 0,
+    vtkSpectralWatermarkAlgorithm::METHOD_FROM_REFERENCE, "shape-response,patch-weights");
+  ASSERT_EQ(plain.errors, "");
+  EXPECT_EQ(plain.message, BunnyMessage);
+  swmtest::expectNoDetection(
+    swmtest::extract(mixed.reference, mixed.watermarked, "not the key"), "another key");
+
+  // The layout is chosen at embedding: naming one of its departures at extraction is refused.
+  const Embedded standard = swmtest::embed(mesh, 0, "mixed key", BunnyMessage, 4, 0.001);
+  ASSERT_EQ(standard.errors, "");
+  EXPECT_EQ(
+    standard.reference->GetFieldData()->GetArray("WatermarkFormatVersion")->GetTuple1(0), 4);
+  const Extracted refused = swmtest::extract(standard.reference, standard.watermarked, "mixed key",
+    0, vtkSpectralWatermarkAlgorithm::METHOD_FROM_REFERENCE, "chip-interleaving");
+  EXPECT_FALSE(refused.ran);
+  EXPECT_NE(refused.errors.find("chosen at embedding"), std::string::npos) << refused.errors;
+  // The reference read with the other layout would lose the message: the refusal is needed.
+  auto relabelled = vtkSmartPointer<vtkPolyData>::New();
+  relabelled->DeepCopy(mixed.reference);
+  relabelled->GetFieldData()
+    ->GetArray("WatermarkDepartures")
+    ->SetTuple1(0, swm::Departures::all().layoutPart().mask());
+  EXPECT_GT(
+    bitErrors(swmtest::extract(relabelled, mixed.watermarked, "mixed key").bits, found.bits), 8);
+  // An unknown name, an unknown departure, and a departure field without version 5.
+  EXPECT_NE(swmtest::extract(standard.reference, standard.watermarked, "mixed key", 0,
+              vtkSpectralWatermarkAlgorithm::METHOD_FROM_REFERENCE, "windowing")
+              .errors.find("unknown paper choice 'windowing'"),
+    std::string::npos);
+  for (const bool patches : { true, false })
+  {
+    vtkSmartPointer<vtkPolyDataAlgorithm> filter;
+    if (patches)
+    {
+      filter = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
+      vtkWatermarkPatchFilter::SafeDownCast(filter)->SetPaperChoices("windowing");
+      filter->SetInputDataObject(mesh);
+    }
+    else
+    {
+      auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
+      embed->SetKey("k");
+      embed->SetMessage(BunnyMessage);
+      embed->SetPaperChoices("windowing");
+      embed->SetInputDataObject(mixed.patched);
+      filter = embed;
+    }
+    swmtest::MessageCatcher catcher(filter);
+    filter->Update();
+    EXPECT_NE(catcher.errors().find("unknown paper choice 'windowing'"), std::string::npos)
+      << catcher.errors();
+  }
+  relabelled->GetFieldData()->GetArray("WatermarkDepartures")->SetTuple1(0, 1 << 13);
+  EXPECT_NE(swmtest::extract(relabelled, mixed.watermarked, "mixed key")
+              .errors.find("choices this build does not know"),
+    std::string::npos);
+  relabelled->GetFieldData()->GetArray("WatermarkFormatVersion")->SetTuple1(0, 4);
+  EXPECT_NE(swmtest::extract(relabelled, mixed.watermarked, "mixed key")
+              .errors.find("records departures but not format version 5"),
+    std::string::npos);
 }

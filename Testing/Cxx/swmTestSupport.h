@@ -127,16 +127,18 @@ struct Embedded
   double seconds = 0.0;
 };
 
-/// Patches and embeds; `method` (a vtkSpectralWatermarkAlgorithm::Methods) goes to both filters,
-/// and `channelCode`, when not -1, to the embedding.
+/// Patches and embeds; `method` (a vtkSpectralWatermarkAlgorithm::Methods) and `paperChoices`
+/// go to both filters, and `channelCode`, when not -1, to the embedding.
 inline Embedded embed(vtkPolyData* mesh, vtkIdType patchSize, const char* key, const char* message,
   int chipRate, double strength, int threads = 0,
-  int method = vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK, int channelCode = -1)
+  int method = vtkSpectralWatermarkAlgorithm::METHOD_SPECTRAL_WATERMARK, int channelCode = -1,
+  const char* paperChoices = nullptr)
 {
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
   patches->SetInputData(mesh);
   patches->SetPatchSize(patchSize);
   patches->SetMethod(method);
+  patches->SetPaperChoices(paperChoices);
   patches->Update();
   auto filter = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
   filter->SetInputConnection(patches->GetOutputPort());
@@ -146,6 +148,7 @@ inline Embedded embed(vtkPolyData* mesh, vtkIdType patchSize, const char* key, c
   filter->SetStrength(strength);
   filter->SetNumberOfThreads(threads);
   filter->SetMethod(method);
+  filter->SetPaperChoices(paperChoices);
   if (channelCode >= 0)
   {
     filter->SetChannelCode(channelCode);
@@ -199,9 +202,11 @@ inline Extracted readExtraction(vtkSpectralWatermarkExtract* filter, const Messa
   return result;
 }
 
-/// Extracts; `method` is the filter's Method (a vtkSpectralWatermarkAlgorithm::Methods).
+/// Extracts; `method` is the filter's Method (a vtkSpectralWatermarkAlgorithm::Methods), and
+/// `paperChoices` its PaperChoices.
 inline Extracted extract(vtkPolyData* reference, vtkPolyData* suspect, const char* key,
-  int threads = 0, int method = vtkSpectralWatermarkAlgorithm::METHOD_FROM_REFERENCE)
+  int threads = 0, int method = vtkSpectralWatermarkAlgorithm::METHOD_FROM_REFERENCE,
+  const char* paperChoices = nullptr)
 {
   auto filter = vtkSmartPointer<vtkSpectralWatermarkExtract>::New();
   filter->SetReferenceData(reference);
@@ -209,6 +214,7 @@ inline Extracted extract(vtkPolyData* reference, vtkPolyData* suspect, const cha
   filter->SetKey(key);
   filter->SetNumberOfThreads(threads);
   filter->SetMethod(method);
+  filter->SetPaperChoices(paperChoices);
   MessageCatcher catcher(filter);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();

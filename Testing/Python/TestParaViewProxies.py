@@ -85,6 +85,21 @@ paper_extract.Method = "SpectralWatermark"
 paper_extract.UpdatePipeline()
 check(servermanager.Fetch(paper_extract, idx=0).GetFieldData().GetArray("BitErrors") is None,
       "a reference of the paper's method was read with ours")
+# One choice of the paper alone, through the PaperChoices properties.
+mixed_embed = SpectralWatermarkEmbed(Input=paper_patches,
+                                     Key="pvpython key", Message="0xc0ffee", ChipRate=3,
+                                     Strength=0.002, PaperChoices="synthesis-window")
+mixed_embed.UpdatePipeline()
+mixed_fields = servermanager.Fetch(mixed_embed, idx=1).GetFieldData()
+check(mixed_fields.GetArray("WatermarkFormatVersion").GetValue(0) == 5, "version 5")
+mixed_extract = SpectralWatermarkExtract(Reference=OutputPort(mixed_embed, 1),
+                                         Suspect=OutputPort(mixed_embed, 0), Key="pvpython key",
+                                         ExpectedMessage="0xc0ffee", PaperChoices="patch-weights")
+mixed_extract.UpdatePipeline()
+check(servermanager.Fetch(mixed_extract, idx=0).GetFieldData().GetArray("BitErrors").GetValue(0)
+      == 0, "a paper choice lost bits")
+for proxy in (mixed_extract, mixed_embed):
+    Delete(proxy)
 print("the paper's method works through the proxies")
 for proxy in (paper_extract, paper_embed, paper_patches):
     Delete(proxy)  # they hold the key, which the saved state below must not

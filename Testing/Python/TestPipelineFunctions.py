@@ -92,6 +92,25 @@ try:
 except swm.SpectralWatermarkError as error:
     check("read with the method that made it" in str(error), error)
 
+# One choice of the paper at a time: both seeds as centres alone, and the layout's contiguous
+# chips with the rest ours; the reference records the layout's (format version 5).
+mixed_marked, mixed_reference = swm.embed(bunny, key="python key", message="0xbadc0ffee",
+                                          patch_size=500, chip_rate=3, strength=0.002, seeds=seeds,
+                                          paper_choices=["seed-direction", "chip-interleaving"])
+mixed_fields = mixed_reference.GetFieldData()
+check(mixed_fields.GetArray("WatermarkFormatVersion").GetValue(0) == 5, "version 5")
+mixed_centers = mixed_fields.GetArray("PatchCenterIds")
+check((mixed_centers.GetValue(0), mixed_centers.GetValue(1)) == seeds,
+      "seed-direction alone makes the seeds the first two centres")
+found = swm.extract(mixed_reference, swm.attack(mixed_marked, "similarity", seed=6),
+                    key="python key", expected="0xbadc0ffee", paper_choices="trimmed-squares")
+check(found["bit_errors"] == 0 and found["verified"], found)
+try:
+    swm.extract(reference, watermarked, key="python key", paper_choices="chip-interleaving")
+    raise AssertionError("a layout's choice was changed at extraction")
+except swm.SpectralWatermarkError as error:
+    check("chosen at embedding" in str(error), error)
+
 # Writing refuses to replace a file unless asked.
 folder = tempfile.mkdtemp(prefix="swm-python-")
 path = os.path.join(folder, "w.ply")

@@ -49,7 +49,7 @@ struct AlignmentOptions
   {
     /// The trimmed mean of squared along-ray distances from Sobol points, by BOBYQA.
     TrimmedSquares,
-    /// The paper's eq. 9, by PRAXIS (Method::Ohbuchi2002): see alignSurfaces().
+    /// The paper's eq. 9, by PRAXIS (without Departure::TrimmedSquares): see alignSurfaces().
     Equation9
   };
   /// The fine step's objective.

@@ -22,11 +22,11 @@ struct PatchOptions
   /// The first lattice edge, from seeds[0] towards seeds[1]. Both -1 selects the default.
   Index seeds[2] = { -1, -1 };
   /// Make both seeds the centres of the first two patches, their surface distance the lattice
-  /// spacing, as the paper does (Method::Ohbuchi2002); otherwise seeds[1] only sets the
-  /// direction of the first edge, and the spacing follows from the patch size.
+  /// spacing, as the paper does (without Departure::SeedDirection); otherwise seeds[1] only sets
+  /// the direction of the first edge, and the spacing follows from the patch size.
   bool seedsAreCenters = false;
   /// Make each patch its centre's whole geodesic Voronoi cell, so that the patches partition
-  /// every component that holds a centre (Method::SpectralWatermark). Otherwise each patch is
+  /// every component that holds a centre (Departure::PatchPartition). Otherwise each patch is
   /// the disc of the patchSize vertices nearest its centre, as in the paper, and the rest of the
   /// surface carries nothing.
   bool partition = false;

@@ -46,7 +46,7 @@ struct EmbeddingResult
  * chip k of ChipSequence::chips(p, layout.chipAxis(a), ...). Every patch carries the whole
  * message, and no vertex outside a patch moves.
  *
- * Synthesis is windowed (under Method::SpectralWatermark; Method::Ohbuchi2002 adds the plain
+ * Synthesis is windowed (with Departure::SynthesisWindow; without it, the plain
  * combination, eq. 7). Adding the plain eigenvector combination E delta would move a patch's
  * border vertices more than its inside (Kirchhoff eigenvectors peak where degrees drop), and
  * leave a step to the unmoved vertices beyond. So the displacement is W E delta, where the

@@ -123,7 +123,7 @@ SpectralResidual measureSpectralResidual(const std::vector<Point3>& reference,
       }
       const auto band = spectrum.vectors.middleCols(layout.bandStart, length);
       residual.coefficients[p] = band.transpose() * delta;
-      if (options.removeShapeResponse && layout.method != Method::Ohbuchi2002)
+      if (options.removeShapeResponse && layout.departures.has(Departure::ShapeResponse))
       {
         removeShapeResponse(residual.coefficients[p], band.transpose() * shape,
           spectrum.values.segment(layout.bandStart, length));
@@ -138,11 +138,11 @@ namespace
 /// A patch's weight: its coverage, times the share of its band's energy an intact watermark
 /// would explain (alpha^2 per term), so that a patch drowned by its attack, or by a crop's
 /// crosstalk, counts for less. Both depend on the data alone, never on the chips. The paper sums
-/// its patches alike (eq. 10): its method keeps the coverage alone.
+/// its patches alike (eq. 10): without Departure::PatchWeights the coverage alone counts.
 double patchWeight(const Eigen::MatrixXd& r, double coverage, const WatermarkLayout& layout)
 {
   const double meanSquare = r.squaredNorm() / static_cast<double>(r.size());
-  return meanSquare > 0.0 && layout.method != Method::Ohbuchi2002
+  return meanSquare > 0.0 && layout.departures.has(Departure::PatchWeights)
     ? coverage * std::min(1.0, layout.alpha * layout.alpha / meanSquare)
     : coverage;
 }
@@ -176,8 +176,8 @@ ChannelReading readChannel(
     contributing += c > 0.0 ? 1 : 0;
   }
   // A channel bit has chipsOfChannelBit() chips on each of 3 axes in each contributing patch (one
-  // term for the three axes under the paper's method).
-  const double axisTerms = layout.method == Method::Ohbuchi2002 ? 1.0 : 3.0;
+  // term for the three axes when they share their chips).
+  const double axisTerms = layout.departures.has(Departure::ChipsPerAxis) ? 3.0 : 1.0;
   ChannelReading reading;
   reading.sum.assign(length, 0.0);
   reading.zScore.assign(length, 0.0);
@@ -225,7 +225,7 @@ ChannelSums channelSums(
     }
     const Eigen::MatrixXd& r = residual.coefficients[p];
     const double weight = patchWeight(r, residual.coverage[p], layout);
-    if (layout.method == Method::Ohbuchi2002)
+    if (!layout.departures.has(Departure::ChipsPerAxis))
     {
       // One chip for the three axes (eq. 5): its term is the sum of the axes' changes.
       const std::vector<std::int8_t> sequence = chips.chips(p, layout.chipAxis(0), length);

@@ -78,7 +78,7 @@ struct SpectralResidual
 struct ExtractionOptions
 {
   /// Remove the part of the change that the reference's own shape explains (see
-  /// removeShapeResponse()); never under Method::Ohbuchi2002.
+  /// removeShapeResponse()); only with Departure::ShapeResponse.
   bool removeShapeResponse = true;
   /// Spectra kept from earlier extractions with the same reference and patches, or nullptr.
   /// It must have been reset() for this number of patches.
@@ -125,8 +125,8 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
  * weight w_p is the patch's coverage (the mean of `sampled` over its vertices, 1 for all when
  * `sampled` is empty) times min(1, alpha^2 / the mean square of the patch's r): the share of its
  * band's energy an intact watermark would explain, so that a patch drowned by its attack, or by
- * the crosstalk of a crop through it, counts for less (under Method::Ohbuchi2002 the coverage
- * alone, the paper summing its patches alike). A patch with no sampled vertex counts for
+ * the crosstalk of a crop through it, counts for less (without Departure::PatchWeights the
+ * coverage alone, the paper summing its patches alike). A patch with no sampled vertex counts for
  * nothing. The payload is decodeChannel() of the Q_b: under repetition bit b is 1 when Q_b > 0,
  * and under the convolutional code the Q_b are the soft values of a Viterbi search (Q_b is
  * proportional to the log-likelihood ratio when the noise is alike over the band, its mean and
@@ -135,12 +135,12 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
  * Detection. Without this key's watermark (no watermark, or another key's), the chips are
  * independent fair +-1 signs given the data (the weights depend on the data alone), so Q_b has
  * mean 0 and variance exactly V_b = sum_p w_p^2 sum s^2 over its chips, where s is the chip's
- * term: r for a chip of one axis, and the sum of the three axes' r under Method::Ohbuchi2002,
- * whose axes share each chip, and z_b = Q_b / sqrt(V_b) is sub-Gaussian with variance proxy 1
- * (Hoeffding). The channel bits use disjoint chips, so T = sum_b z_b^2 is dominated by a
- * chi-square variable with m = channelLength() degrees of freedom, and the Chernoff bound
- * P(T >= t) <= (t/m)^(m/2) exp(-(t - m)/2) for t > m is an honest false-alarm probability p_T:
- * it needs no model of the attack, since the noise level is measured from the data.
+ * term: r for a chip of one axis, and the sum of the three axes' r without
+ * Departure::ChipsPerAxis, whose axes share each chip, and z_b = Q_b / sqrt(V_b) is sub-Gaussian
+ * with variance proxy 1 (Hoeffding). The channel bits use disjoint chips, so T = sum_b z_b^2 is
+ * dominated by a chi-square variable with m = channelLength() degrees of freedom, and the Chernoff
+ * bound P(T >= t) <= (t/m)^(m/2) exp(-(t - m)/2) for t > m is an honest false-alarm probability
+ * p_T: it needs no model of the attack, since the noise level is measured from the data.
  *
  * With a checksum, the checksum is evidence too. Flipping the chips of channel bit b flips the
  * sign of Q_b and nothing else, so under the null the signs of the Q_b are fair coins

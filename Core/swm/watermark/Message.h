@@ -28,14 +28,14 @@ std::string formatHex(const Bits& bits);
 /// The bits as a string of 0 and 1.
 std::string formatBits(const Bits& bits);
 
-/// Bits of the checksum that Method::SpectralWatermark embeds after every message.
+/// Bits of the checksum embedded after every message (Departure::Checksum).
 constexpr int ChecksumBits = 16;
 
 /// The CRC-16/CCITT (polynomial 0x1021, initial value 0xFFFF) of the bits, processed one bit at
 /// a time, so messages of any length are covered; as ChecksumBits bits, most significant first.
 Bits checksum(const Bits& bits);
 
-/// The message followed by its checksum(): the payload Method::SpectralWatermark embeds.
+/// The message followed by its checksum(): the payload with Departure::Checksum.
 Bits withChecksum(const Bits& message);
 
 /**

@@ -134,9 +134,11 @@ Bits WatermarkLayout::channelBits(const Bits& message) const
 
 Index WatermarkLayout::channelBitOfChip(Index chip) const
 {
-  if (this->method == Method::Ohbuchi2002)
+  if (!this->departures.has(Departure::ChipInterleaving))
   {
-    return chip / this->chipRate;
+    // Contiguous runs of chips, as eq. 4 has them: chip k carries bit k div chipRate under
+    // repetition, and the code's channel bits share the band in runs alike.
+    return chip * this->channelLength() / this->bandLength();
   }
   const Index length = this->channelLength();
   const Index position = chip % length;
@@ -147,9 +149,12 @@ Index WatermarkLayout::channelBitOfChip(Index chip) const
 
 Index WatermarkLayout::chipsOfChannelBit(Index bit) const
 {
-  if (this->method == Method::Ohbuchi2002)
+  if (!this->departures.has(Departure::ChipInterleaving))
   {
-    return this->chipRate;
+    // The chips k with k * channelLength() div bandLength() = bit.
+    const Index length = this->channelLength();
+    const auto firstChip = [&](Index b) { return (b * this->bandLength() + length - 1) / length; };
+    return firstChip(bit + 1) - firstChip(bit);
   }
   const Index length = this->channelLength();
   return this->bandLength() / length +
@@ -166,11 +171,11 @@ void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<
   {
     throw Error("the chip rate must be at least 1");
   }
-  if (layout.method == Method::Ohbuchi2002 && layout.code != ChannelCode::Repetition)
+  if (!layout.departures.has(Departure::ChannelCode) && layout.code != ChannelCode::Repetition)
   {
-    throw Error("the paper's method repeats each bit: it has no other code");
+    throw Error("without the channel-code departure each bit is repeated: there is no other code");
   }
-  const Index firstAllowed = layout.method == Method::Ohbuchi2002 ? 0 : 1;
+  const Index firstAllowed = layout.departures.has(Departure::BandSkipsConstant) ? 1 : 0;
   if (layout.bandStart < firstAllowed)
   {
     throw Error(firstAllowed == 1

@@ -3,7 +3,7 @@
 #ifndef swm_WatermarkLayout_h
 #define swm_WatermarkLayout_h
 
-#include "swm/Method.h"
+#include "swm/Departures.h"
 #include "swm/mesh/MeshGraph.h"
 #include "swm/watermark/ChannelCode.h"
 
@@ -20,19 +20,19 @@ namespace swm
  * The payload is the message followed by checksumBits bits of its checksum (see withChecksum()),
  * and the channel bits are the payload under the layout's code (see encodeChannel()). Chip k
  * (0 <= k < payloadLength() * chipRate) of every patch and axis modulates spectral coefficient
- * bandStart + k and carries channel bit channelBitOfChip(k). Under Method::SpectralWatermark the
- * channel bits are interleaved across the band, so every channel bit gets low and high
- * frequencies alike and neighbours in the code lie far apart in frequency, and coefficient 0,
- * the constant eigenvector, which only translates a patch, is never used. Under
- * Method::Ohbuchi2002 chip k carries bit k div chipRate, as the paper's eq. 4 has it, the code
- * is repetition, and the band may start at coefficient 0.
+ * bandStart + k and carries channel bit channelBitOfChip(k). With Departure::ChipInterleaving
+ * (Method::SpectralWatermark) the channel bits are interleaved across the band, so every
+ * channel bit gets low and high frequencies alike and neighbours in the code lie far apart in
+ * frequency; without it chip k carries bit k div chipRate, as the paper's eq. 4 has it. With
+ * Departure::BandSkipsConstant coefficient 0, the constant eigenvector, which only translates a
+ * patch, is never used; without Departure::ChannelCode the code is repetition.
  */
 struct WatermarkLayout
 {
   /// The number of message bits.
   Index messageLength = 0;
-  /// Bits of the message's checksum after it: ChecksumBits under Method::SpectralWatermark, 0
-  /// for the paper, whose payload is the message alone, and for references made before checksums.
+  /// Bits of the message's checksum after it: ChecksumBits with Departure::Checksum, 0 for the
+  /// paper, whose payload is the message alone, and for references made before checksums.
   Index checksumBits = 0;
   /// Chips per bit, in every patch and along every axis.
   Index chipRate = 1;
@@ -40,9 +40,9 @@ struct WatermarkLayout
   Index bandStart = 1;
   /// The amplitude of each chip: strength times the longest bounding-box edge of the model.
   double alpha = 0.0;
-  /// Whose choices: chip order, chips per axis, synthesis window, shape-response removal.
-  Method method = Method::SpectralWatermark;
-  /// How the payload becomes channel bits; always repetition under Method::Ohbuchi2002.
+  /// Whose choices: the paper's, or where and how far we depart from them (see Departure).
+  Departures departures = Departures::all();
+  /// How the payload becomes channel bits; always repetition without Departure::ChannelCode.
   ChannelCode code = ChannelCode::Repetition;
 
   /// The bits embedded, m: the message and its checksum.
@@ -57,7 +57,8 @@ struct WatermarkLayout
   /// The channel bits the chips carry for `message`: the message, with its checksum when the
   /// layout has one, through the code.
   Bits channelBits(const Bits& message) const;
-  /// The channel bit that chip `chip` carries: contiguous for the paper (eq. 4), else chip mod
+  /// The channel bit that chip `chip` carries: in contiguous runs without
+  /// Departure::ChipInterleaving (eq. 4: chip div chipRate under repetition), else chip mod
   /// channelLength() under repetition, and a golden-ratio interleaving of that under the
   /// convolutional code (see WatermarkLayout).
   Index channelBitOfChip(Index chip) const;
@@ -65,9 +66,9 @@ struct WatermarkLayout
   /// or one more for the bits the band's last partial round reaches.
   Index chipsOfChannelBit(Index bit) const;
   /// The chip sequence that axis `axis` uses: its own, or the x one for all three (eq. 5).
-  int chipAxis(int axis) const { return this->method == Method::Ohbuchi2002 ? 0 : axis; }
+  int chipAxis(int axis) const { return this->departures.has(Departure::ChipsPerAxis) ? axis : 0; }
   /// Whether synthesis fades the displacement in over a patch's border (see embedWatermark()).
-  bool windowedSynthesis() const { return this->method != Method::Ohbuchi2002; }
+  bool windowedSynthesis() const { return this->departures.has(Departure::SynthesisWindow); }
 };
 
 /// The vertices of each patch, in ascending vertex order, from a per-vertex patch id (-1 for
@@ -80,9 +81,10 @@ void checkPatchesConnected(const MeshGraph& graph, const std::vector<std::vector
 
 /**
  * Throws swm::Error, with the largest message (and chip rate) that would fit, when some patch
- * has too few vertices for the layout's band, when the band starts at coefficient 0 under
- * Method::SpectralWatermark, when the band has fewer chips than the code has channel bits, or
- * when Method::Ohbuchi2002 is asked for another code than repetition: a patch of n vertices has n
+ * has too few vertices for the layout's band, when the band starts at coefficient 0 with
+ * Departure::BandSkipsConstant, when the band has fewer chips than the code has channel bits, or
+ * when a layout without Departure::ChannelCode has another code than repetition: a patch of n
+ * vertices has n
  * eigenpairs, of which coefficientCount() are needed and one more is kept in reserve.
  */
 void checkCapacity(const WatermarkLayout& layout, const std::vector<std::vector<Index>>& patches);

@@ -98,13 +98,22 @@ def _method(name, from_reference=False):
     return _METHODS[str(name).lower()]
 
 
+def _paper_choices(choices):
+    """The filters' PaperChoices: departure names separated by commas; the filters check them."""
+    if choices is None:
+        return ""
+    if isinstance(choices, str):
+        return choices
+    return ",".join(str(c) for c in choices)
+
+
 # The embed filter's ChannelCode values by name (see swm::ChannelCode).
 _CODES = {"repetition": 0, "convolutional": 1}
 
 
 def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength=0.001,
           band_start=1, threads=0, method="spectralwatermark", seeds=None, target_mrms=None,
-          code=None):
+          code=None, paper_choices=None):
     """Watermark `mesh`; returns (watermarked, reference). Keep the reference and the key.
 
     target_mrms, a fraction of the bounding-box diagonal (0.00019 is the benchmark's geometric
@@ -117,6 +126,10 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
 
     code, "repetition" or "convolutional", is how the payload becomes the bits the chips carry;
     None keeps the filter's default. The reference records it.
+
+    paper_choices, a list of departure names (or one string of them separated by commas, see the
+    README's table of departures), follows the paper in those choices only; the reference
+    records the layout's.
     """
     if code is not None and str(code).lower() not in _CODES:
         raise SpectralWatermarkError(
@@ -126,6 +139,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
     patches.SetPatchSize(patch_size)
     patches.SetMaximumNumberOfPatches(max_patches)
     patches.SetMethod(_method(method))
+    patches.SetPaperChoices(_paper_choices(paper_choices))
     if seeds is not None:
         patches.SetSeedIds(*seeds)
     filt = vtkSpectralWatermarkEmbed()
@@ -138,6 +152,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
         filt.SetTargetMRMS(target_mrms)
     filt.SetBandStart(band_start)
     filt.SetMethod(_method(method))
+    filt.SetPaperChoices(_paper_choices(paper_choices))
     if code is not None:
         filt.SetChannelCode(_CODES[str(code).lower()])
     filt.SetNumberOfThreads(threads)
@@ -146,7 +161,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
 
 
 def extract(reference, suspect, key, expected=None, align=True, resample=True, threads=0,
-            method=None):
+            method=None, paper_choices=None):
     """Read the watermark of `suspect` against `reference`.
 
     The suspect is first aligned to the reference and resampled onto its connectivity, as
@@ -159,7 +174,9 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     message bit over the noise density (eb_n0_db) and the bits a Gaussian channel of that gain
     and noise carries over the band (capacity_bits; below the message's bits it is out of
     reach). The method is the one the reference records; naming the other one
-    ("spectralwatermark" or "ohbuchi2002") is an error.
+    ("spectralwatermark" or "ohbuchi2002") is an error. paper_choices, as for embed(), follows
+    the paper in the alignment's and the extraction's own choices (the layout's are the
+    reference's).
     """
     method_value = _method(method, from_reference=True)
     reference = _polydata(reference)
@@ -171,6 +188,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
         aligner.SetSuspectData(current)
         aligner.SetReferenceData(reference)
         aligner.SetMethod(method_value)
+        aligner.SetPaperChoices(_paper_choices(paper_choices))
         aligner.SetNumberOfThreads(threads)
         _run(aligner)
         keep.append(aligner)
@@ -188,6 +206,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     filt.SetSuspectData(current)
     filt.SetKey(key)
     filt.SetMethod(method_value)
+    filt.SetPaperChoices(_paper_choices(paper_choices))
     if expected:
         filt.SetExpectedMessage(expected)
     filt.SetNumberOfThreads(threads)
