@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "ProgressDisplay.h"
 
 #include "swmAttackTable.h"
 #include "vtkMeshAttack.h"
@@ -135,7 +136,26 @@ void addAttackCommand(CLI::App& app)
   command->add_option("OUTPUT", options->output, "Attacked mesh to write")->required();
   command->add_flag("--force", options->force, "Replace OUTPUT if it exists");
   command->allow_extras();
-  command->callback([options, command]() { runAttack(*options, command->remaining()); });
+  // Its stages' options are its own to parse, so none may fall through to the program's; the
+  // program's --quiet is taken out of them instead.
+  command->fallthrough(false);
+  command->callback(
+    [options, command]()
+    {
+      std::vector<std::string> tokens;
+      for (const std::string& token : command->remaining())
+      {
+        if (token == "--quiet" || token == "-q")
+        {
+          ProgressDisplay::setQuiet(true);
+        }
+        else
+        {
+          tokens.push_back(token);
+        }
+      }
+      runAttack(*options, tokens);
+    });
 }
 
 } // namespace swmcli

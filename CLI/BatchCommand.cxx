@@ -170,6 +170,10 @@ void watermarkFile(Entry& e, const fs::path& in, const fs::path& out, const std:
     e.status = "ok";
     e.error.clear();
   }
+  catch (const Interrupted&)
+  {
+    throw; // the entry stays "writing", so that the next run redoes it
+  }
   catch (const std::exception& error)
   {
     e.error = error.what();

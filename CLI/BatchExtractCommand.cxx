@@ -117,6 +117,10 @@ void readAll(const BatchExtractOptions& options, const std::string& key,
     {
       mesh = readMesh((fs::path(options.references) / reference).string());
     }
+    catch (const Interrupted&)
+    {
+      throw;
+    }
     catch (const CommandError& error)
     {
       referenceError = error.what();
@@ -142,6 +146,10 @@ void readAll(const BatchExtractOptions& options, const std::string& key,
           r.message = stringField(fields, "Message");
           r.falseAlarm = numberField(fields, "FalseAlarmProbability");
         }
+      }
+      catch (const Interrupted&)
+      {
+        throw;
       }
       catch (const CommandError& error)
       {

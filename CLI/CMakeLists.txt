@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # What every subcommand, and the benchmark's harness (Benchmarks/Robustness), share: errors,
 # mesh files, VTK's messages, the installed data, and the reading of a suspect.
-add_library(swm_command_support STATIC CommandSupport.cxx Reading.cxx)
+add_library(swm_command_support STATIC CommandSupport.cxx ProgressDisplay.cxx Reading.cxx)
 target_include_directories(swm_command_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(swm_command_support
   PUBLIC

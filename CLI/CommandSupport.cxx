@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandSupport.h"
 
+#include "ProgressDisplay.h"
+
 #include "vtkMeshFileReader.h"
 #include "vtkMeshFileWriter.h"
 
@@ -51,7 +53,15 @@ void update(vtkAlgorithm* algorithm)
 {
   // Every stage upstream is watched: a failure there leaves this one with nothing to run on.
   vtkNew<vtkMessageCollector> messages;
-  const bool succeeded = messages->Update(algorithm);
+  bool succeeded = false;
+  {
+    const ProgressDisplay progress(algorithm);
+    succeeded = messages->Update(algorithm);
+  }
+  if (ProgressDisplay::interrupted())
+  {
+    throw Interrupted("interrupted (Ctrl-C): stopped before writing anything more");
+  }
   messages->WriteWarnings(std::cerr);
   if (!succeeded)
   {

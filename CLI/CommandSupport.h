@@ -38,8 +38,17 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// Runs the algorithm; prints its warnings as "warning: ..." and throws CommandError with its
-/// errors, so the user sees VTK's messages without VTK's file and line decorations.
+/// Ctrl-C stopped the command (see ProgressDisplay); main() exits with status 130, as a shell
+/// does. Loops over files rethrow it rather than count it as one file's failure.
+class Interrupted : public CommandError
+{
+public:
+  using CommandError::CommandError;
+};
+
+/// Runs the algorithm, showing its progress (see ProgressDisplay); prints its warnings as
+/// "warning: ..." and throws CommandError with its errors, so the user sees VTK's messages
+/// without VTK's file and line decorations, and Interrupted after a Ctrl-C.
 void update(vtkAlgorithm* algorithm);
 
 /// Reads a mesh of any supported format; throws CommandError naming the file on failure.

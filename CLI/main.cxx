@@ -4,6 +4,7 @@
 
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "ProgressDisplay.h"
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,12 @@ int main(int argc, char** argv)
   app.set_version_flag("--version", SWM_VERSION);
   app.require_subcommand(1);
   app.allow_extras(false);
+  // Before or after the subcommand: its option callbacks run before any subcommand does.
+  app.add_flag_callback(
+    "-q,--quiet", [] { swmcli::ProgressDisplay::setQuiet(true); },
+    "Show no progress bar (one is shown on standard error when it is a terminal)");
+  app.fallthrough();
+  swmcli::ProgressDisplay::handleInterrupts();
   swmcli::addPatchesCommand(app);
   swmcli::addEmbedCommand(app);
   swmcli::addBatchCommand(app);
@@ -40,6 +47,11 @@ int main(int argc, char** argv)
     // CLI11 prints the message (or the help, or the version, which succeed); every failure
     // exits 1, as the README promises, not with CLI11's own codes (105 for a missing file).
     return app.exit(e) == 0 ? 0 : 1;
+  }
+  catch (const swmcli::Interrupted& e)
+  {
+    std::cerr << "error: " << e.what() << "\n";
+    return 130;
   }
   catch (const std::exception& e)
   {

@@ -35,6 +35,8 @@ vtkSpectralWatermarkAlgorithm::vtkSpectralWatermarkAlgorithm(
   : Action(action)
   , AbortedWork(abortedWork)
 {
+  // The stage a progress display names while it runs (the command line's, for one).
+  this->SetProgressText(action);
 }
 
 //------------------------------------------------------------------------------

@@ -23,6 +23,7 @@ vtkStandardNewMacro(vtkMeshFileReader);
 vtkMeshFileReader::vtkMeshFileReader()
 {
   this->SetNumberOfInputPorts(0);
+  this->SetProgressText("read");
 }
 
 //------------------------------------------------------------------------------

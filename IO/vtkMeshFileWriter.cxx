@@ -41,7 +41,10 @@ void pauseForTest(const char* step, const fs::path& target, const fs::path& temp
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkMeshFileWriter::vtkMeshFileWriter() = default;
+vtkMeshFileWriter::vtkMeshFileWriter()
+{
+  this->SetProgressText("write");
+}
 
 //------------------------------------------------------------------------------
 vtkMeshFileWriter::~vtkMeshFileWriter()

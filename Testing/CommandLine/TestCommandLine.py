@@ -4,11 +4,15 @@
 
 import json
 import os
+import pty
+import select
 import shutil
+import signal
 import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 PROGRAM = sys.argv[1]
@@ -33,6 +37,38 @@ def binary_ply_of_off(off_bytes):
     body += b"".join(struct.pack("<B3i", 3, *map(int, l.split()[1:4]))
                      for l in lines[2 + vertex_count:2 + vertex_count + face_count])
     return header.encode() + body
+
+def run_in_terminal(args, interrupt_on=None):
+    """Runs the program with standard error on a pseudo-terminal, as in a user's shell; sends
+    Ctrl-C's signal once `interrupt_on` has appeared there. Returns the exit status and what
+    standard error showed."""
+    master, slave = pty.openpty()
+    process = subprocess.Popen([PROGRAM, *args], stdin=subprocess.DEVNULL,
+                               stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    shown = b""
+    interrupted = False
+    deadline = time.monotonic() + 600
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([master], [], [], 0.2)
+        if not ready:
+            if process.poll() is not None:
+                break
+            continue
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the program closed the terminal's last writer: it ended
+            break
+        if not chunk:
+            break
+        shown += chunk
+        if interrupt_on and not interrupted and interrupt_on.encode() in shown:
+            process.send_signal(signal.SIGINT)
+            interrupted = True
+    process.wait(timeout=600)
+    os.close(master)
+    return process.returncode, shown.decode(errors="replace")
+
 
 class CommandLine(unittest.TestCase):
     def setUp(self):
@@ -313,6 +349,39 @@ class CommandLine(unittest.TestCase):
         self.assertNotEqual(unknown.returncode, 0)
         self.assertIn("unknown paper choice 'windowing'", unknown.stderr)
         self.assertFalse(os.path.exists(self.path("y.ply")))
+
+    def test_a_terminal_shows_progress_and_ctrl_c_stops_cleanly(self):
+        large = os.path.join(DATA, "bunny_closed_34835v.off")
+        out, ref = self.path("w.ply"), self.path("w.vtp")
+        status, shown = run_in_terminal(["embed", large, out, "--reference", ref, "--key", "k",
+                                         "--message", "0xabc"])
+        self.assertEqual(status, 0, shown)
+        # Stage, bar, percent and elapsed time, redrawn on one line that is cleared at the end.
+        self.assertRegex(shown, r"embed \[#*-*\] +\d+%  \d+:\d\d elapsed")
+        self.assertIn("\r\x1b[K", shown)
+        self.assertTrue(os.path.exists(out) and os.path.exists(ref))
+        # --quiet, before or after the subcommand, and a standard error that is no terminal
+        # show none.
+        for quiet in (["--quiet", "embed"], ["embed", "-q"]):
+            status, shown = run_in_terminal([*quiet, BUNNY, self.path("q.ply"), "--reference",
+                                             self.path("q.vtp"), "--key", "k", "--message",
+                                             "0xabc", "--force"])
+            self.assertEqual(status, 0, shown)
+            self.assertNotIn("elapsed", shown)
+        piped = run("embed", large, self.path("p.ply"), "--reference", self.path("p.vtp"),
+                    "--key", "k", "--message", "0xabc")
+        self.assertEqual(piped.returncode, 0, piped.stderr)
+        self.assertNotIn("elapsed", piped.stderr)
+        # Ctrl-C during the embedding: status 130, a message, and no file at all, not even a
+        # temporary one.
+        os.remove(out)
+        os.remove(ref)
+        before = set(os.listdir(self.folder))
+        status, shown = run_in_terminal(["embed", large, out, "--reference", ref, "--key", "k",
+                                         "--message", "0xabc"], interrupt_on="embed [")
+        self.assertEqual(status, 130, shown)
+        self.assertIn("interrupted (Ctrl-C)", shown)
+        self.assertEqual(set(os.listdir(self.folder)), before)
 
     def test_extract_errors_exit_non_zero(self):
         out, ref = self.embedded()
