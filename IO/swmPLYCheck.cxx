@@ -392,10 +392,33 @@ bool checkText(const std::string& text, const char* part, std::string& error)
   return true;
 }
 
+/// vtkPLYReader's ASCII reading of the vertex and face elements writes outside its buffers at
+/// a list property that it does not read itself (found by FuzzPLYCheck; binary files read
+/// fine): those elements may hold no lists but the face's vertex indices and texture
+/// coordinates.
+bool asciiListsAreRead(const Layout& layout, std::string& error)
+{
+  for (const Element& element : layout.elements)
+  {
+    for (const Property& property : element.properties)
+    {
+      const bool read = isVertexIndexList(element, property) ||
+        (element.name == "face" && property.name == "texcoord");
+      if ((element.name == "vertex" || element.name == "face") && property.countSize > 0 && !read)
+      {
+        error = "its " + element.name + " element has the list property " + property.name +
+          ", which VTK's PLY reader cannot skip in an ASCII file";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 /// Whether an ASCII body holds a number for every property and list entry announced.
 bool checkAsciiBody(const std::string& body, const Layout& layout, std::string& error)
 {
-  if (!checkText(body, "ASCII body", error))
+  if (!checkText(body, "ASCII body", error) || !asciiListsAreRead(layout, error))
   {
     return false;
   }

@@ -332,6 +332,20 @@ TEST(MeshFileReader, PLYTextIsSplitAsVTKSplitsIt)
   std::ofstream(path) << header << "3 0 1 " << std::string(4000, ' ') << "2\n";
   EXPECT_NE(readErrors(path).find("has a line longer than 4000 bytes"), std::string::npos)
     << readErrors(path);
+  // A list vtkPLYReader does not read, in the face or vertex element of an ASCII file, made it
+  // write outside its buffers (found by FuzzPLYCheck); texture coordinates it reads.
+  std::string lists = header;
+  lists.replace(
+    lists.find("property list uchar int vertex_indices"), 0, "property list uchar int other\n");
+  std::ofstream(path) << lists << "1 7 3 0 1 2\n";
+  EXPECT_NE(readErrors(path).find("its face element has the list property other, which VTK's "
+                                  "PLY reader cannot skip in an ASCII file"),
+    std::string::npos)
+    << readErrors(path);
+  std::string texture = header;
+  texture.replace(texture.find("end_header"), 0, "property list uchar float texcoord\n");
+  std::ofstream(path) << texture << "3 0 1 2 6 0 0 1 0 0 1\n";
+  EXPECT_EQ(readErrors(path), "");
 }
 
 TEST(MeshFileReader, PLYElementsFormatAndLastLineAsVTKReadsThem)
