@@ -351,6 +351,14 @@ class CommandLine(unittest.TestCase):
         self.assertFalse(os.path.exists(self.path("y.ply")))
 
     def test_a_terminal_shows_progress_and_ctrl_c_stops_cleanly(self):
+        try:
+            master, slave = pty.openpty()
+        except OSError as error:
+            # The chroots of Utilities/release-chroot.sh and plain-vtk.sh bind /dev without
+            # /dev/pts; the Debian 12 step of CI runs this test.
+            self.skipTest("no pseudo-terminal can be opened here: %s" % error)
+        os.close(master)
+        os.close(slave)
         large = os.path.join(DATA, "bunny_closed_34835v.off")
         out, ref = self.path("w.ply"), self.path("w.vtp")
         status, shown = run_in_terminal(["embed", large, out, "--reference", ref, "--key", "k",
