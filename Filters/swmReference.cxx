@@ -413,12 +413,17 @@ bool readReference(vtkPolyData* reference, ReferenceInfo& info, std::string& err
   return true;
 }
 
-bool presetDepartures(
-  Method method, const char* paperChoices, Departures& departures, std::string& error)
+namespace
+{
+
+/// `departures` less the paper choices of a filter's PaperChoices; false with `error` set for an
+/// unknown name.
+bool applyPaperChoices(
+  Departures departures, const char* paperChoices, Departures& chosen, std::string& error)
 {
   try
   {
-    departures = withPaperChoices(Departures::of(method), paperChoices ? paperChoices : "");
+    chosen = withPaperChoices(departures, paperChoices ? paperChoices : "");
   }
   catch (const Error& e)
   {
@@ -426,6 +431,14 @@ bool presetDepartures(
     return false;
   }
   return true;
+}
+
+} // namespace
+
+bool presetDepartures(
+  Method method, const char* paperChoices, Departures& departures, std::string& error)
+{
+  return applyPaperChoices(Departures::of(method), paperChoices, departures, error);
 }
 
 bool resolveDepartures(int property, const char* paperChoices, vtkPolyData* reference,
@@ -445,13 +458,8 @@ bool resolveDepartures(int property, const char* paperChoices, vtkPolyData* refe
     return false;
   }
   Departures chosen = departures;
-  try
+  if (!applyPaperChoices(departures, paperChoices, chosen, error))
   {
-    chosen = withPaperChoices(departures, paperChoices ? paperChoices : "");
-  }
-  catch (const Error& e)
-  {
-    error = std::string("PaperChoices: ") + e.what();
     return false;
   }
   // The layout's choices are made at embedding: reading them otherwise would misread the chips.
