@@ -49,6 +49,7 @@ void printJSON(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   report["log10_false_alarm_probability"] = numberField(fields, "Log10FalseAlarmProbability");
   report["false_alarm_threshold"] = options.read.threshold;
   report["detection_score"] = numberField(fields, "DetectionScore");
+  report["list_rank"] = static_cast<int>(numberField(fields, "ListRank"));
   if (fields->GetArray("BitErrors"))
   {
     report["bit_errors"] = static_cast<int>(numberField(fields, "BitErrors"));
@@ -139,7 +140,10 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   {
     std::printf("message %s\n",
       numberField(fields, "Verified") != 0.0
-        ? "verified: its checksum matches, so every bit is right"
+        ? (numberField(fields, "ListRank") > 0.0
+              ? "verified: the checksum of a payload further down the decoder's list matches, so "
+                "every bit is right"
+              : "verified: its checksum matches, so every bit is right")
         : "not verified: the checksum does not match (or the reference has none), so some bits "
           "may be wrong; the detection still stands");
   }

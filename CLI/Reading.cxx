@@ -118,6 +118,7 @@ vtkSmartPointer<vtkPolyData> resampled(
 ReadSettings::ReadSettings()
   // The filters' own defaults, so that the command line states none of its own.
   : threshold(vtkNew<vtkSpectralWatermarkExtract>()->GetFalseAlarmThreshold())
+  , listSize(vtkNew<vtkSpectralWatermarkExtract>()->GetListSize())
   , searchRadius(vtkNew<vtkConnectivityResample>()->GetSearchRadius())
 {
 }
@@ -129,6 +130,12 @@ void ReadSettings::addTo(CLI::App* command)
       "Largest false-alarm probability at which a watermark counts as detected")
     ->capture_default_str()
     ->check(CLI::Range(0.0, 1.0));
+  command
+    ->add_option("--list-size", this->listSize,
+      "Most likely payloads the decoder lists for the checksum to choose from; 1 reads the most "
+      "likely alone")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 64));
   addPresetOption(command, this->preset, this->paperChoices,
     "The method the reference was made with; by default the one it records (naming the other "
     "fails)");
@@ -178,6 +185,7 @@ vtkSmartPointer<vtkPolyData> readWatermark(vtkPolyData* suspect, vtkPolyData* re
     extract->SetExpectedMessage(expect.c_str());
   }
   extract->SetFalseAlarmThreshold(settings.threshold);
+  extract->SetListSize(settings.listSize);
   extract->SetMethod(presetMethod(settings.preset));
   extract->SetPaperChoices(settings.paperChoices.c_str());
   extract->SetNumberOfThreads(settings.threads);

@@ -33,6 +33,7 @@ struct ReadSettings
   ReadSettings();
 
   double threshold;
+  int listSize;
   int threads = 0;
   bool noAlign = false;
   bool noResample = false;
@@ -42,8 +43,8 @@ struct ReadSettings
   std::vector<double> initialTransform;
   double searchRadius;
 
-  /// Adds --threshold, --preset, --threads, --no-align, --no-resample, --initial-transform,
-  /// --align-per-patch and --search-radius to a subcommand.
+  /// Adds --threshold, --list-size, --preset, --threads, --no-align, --no-resample,
+  /// --initial-transform, --align-per-patch and --search-radius to a subcommand.
   void addTo(CLI::App* command);
 };
 

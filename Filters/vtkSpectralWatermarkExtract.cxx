@@ -87,13 +87,14 @@ void addResultFields(
   }
   fields->AddArray(swm::bridge::newStringArray("Message", swm::formatHex(result.message)));
   fields->AddArray(swm::bridge::newStringArray("Bits", swm::formatBits(result.message)));
-  for (const auto& [name, value] :
-    { std::make_pair("Detected", result.detected), std::make_pair("Verified", result.verified) })
+  for (const auto& [name, value] : { std::make_pair("Detected", result.detected ? 1 : 0),
+         std::make_pair("Verified", result.verified ? 1 : 0),
+         std::make_pair("ListRank", static_cast<int>(result.listRank)) })
   {
-    auto flag = vtkSmartPointer<vtkIntArray>::New();
-    flag->SetName(name);
-    flag->InsertNextValue(value ? 1 : 0);
-    fields->AddArray(flag);
+    auto field = vtkSmartPointer<vtkIntArray>::New();
+    field->SetName(name);
+    field->InsertNextValue(value);
+    fields->AddArray(field);
   }
   using swm::bridge::newDoubleArray;
   fields->AddArray(newDoubleArray("DetectionScore", { result.score }));
@@ -322,8 +323,8 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
     this->RemoveShapeResponse && inputs.info.layout.departures.has(swm::Departure::ShapeResponse),
     swm::bridge::execution(this, 0.0, 0.95));
   const swm::ChipSequence chips(key.value);
-  const swm::ExtractionResult result =
-    swm::correlateWatermark(residual, chips, inputs.info.layout, this->FalseAlarmThreshold);
+  const swm::ExtractionResult result = swm::correlateWatermark(residual, chips, inputs.info.layout,
+    this->FalseAlarmThreshold, static_cast<swm::Index>(this->ListSize));
 
   int bitErrors = -1;
   if (!expected.empty())
@@ -371,4 +372,5 @@ void vtkSpectralWatermarkExtract::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "PaperChoices: " << (this->PaperChoices ? this->PaperChoices : "(none)") << "\n";
   os << indent << "FalseAlarmThreshold: " << this->FalseAlarmThreshold << "\n";
+  os << indent << "ListSize: " << this->ListSize << "\n";
 }

@@ -15,21 +15,25 @@
  * summed, each weighted by the share of its vertices that were really sampled (the suspect's
  * point array `ResampleHit`, when present). The reference's channel code decodes the payload from
  * those sums: under repetition each bit is the sign of its sum, and under the convolutional code
- * a soft-decision Viterbi search finds the most likely payload.
+ * a soft-decision Viterbi search finds the most likely payload. With a checksum, the decoder lists
+ * the ListSize most likely payloads and the first whose checksum matches is read (CRC-aided list
+ * decoding).
  *
  * Detection: without this key's watermark the chips are fair coin flips given the data, so the
  * sum of squared normalised channel-bit correlations is dominated by a chi-square variable, and
- * the decoded checksum matches with probability 2^-16 independently of it; the stated false-alarm
- * probability bounds both (see swm::extractWatermark), and the watermark is detected when it is
- * at most FalseAlarmThreshold (default 1e-6).
+ * each payload of the decoder's list matches its checksum with probability 2^-16 independently
+ * of it; the stated false-alarm probability bounds both (see swm::extractWatermark), and the
+ * watermark is detected when it is at most FalseAlarmThreshold (default 1e-6).
  *
  * Output port 0 is the suspect with the point array `WatermarkResidual` (|suspect - reference|
  * on patch vertices, 0 elsewhere; the active scalars). Output port 1 is a vtkTable with one row
  * per payload bit (the message, then its checksum): `Bit`, `Value`, `Checksum` (1 for a checksum
  * bit), `Correlation`, `Confidence` and `ZScore`. Both carry the field data `Message`
  * (hexadecimal), `Bits`, `Detected`, `Verified`, `DetectionScore`, `DetectionStatistic`,
- * `FalseAlarmProbability`, `Log10FalseAlarmProbability`, `FalseAlarmThreshold`,
- * `PatchCorrelation` and `PatchCoverage`, and `BitErrors` when an ExpectedMessage is set.
+ * `FalseAlarmProbability`, `Log10FalseAlarmProbability`, `FalseAlarmThreshold`, `ListRank`
+ * (where in the decoder's list the payload whose checksum matched was found: 0 for the most
+ * likely, -1 when none matched or the reference has no checksum), `PatchCorrelation` and
+ * `PatchCoverage`, and `BitErrors` when an ExpectedMessage is set.
  *
  * With an ExpectedMessage, and some patch sampled, they also carry the channel that message
  * went through (swm::measureChannel()): `ChannelGain` (the share of the embedded amplitude left,
@@ -42,7 +46,8 @@
  *
  * `Detected` (1 or 0) says whether the suspect carries this key's watermark, at the stated
  * false-alarm probability. `Verified` (1 or 0) says whether, besides, the decoded checksum
- * matches the decoded message, so the message is right bit for bit (up to a 2^-16 chance); it
+ * matches the decoded message, so the message is right bit for bit (up to a chance of ListSize
+ * x 2^-16 when the most likely payload is wrong); it
  * is always 0 for references without a checksum (the paper's method, and references made before
  * checksums). Detected but not verified is still evidence of the watermark; its message holds
  * errors.
@@ -113,6 +118,20 @@ public:
 
   ///@{
   /**
+   * How many of the most likely payloads the decoder lists for the checksum to choose from, 1
+   * to 64; default 16 (swm::DefaultListSize). The first whose checksum matches is read, and the
+   * most likely one when none does. A longer list reads weaker watermarks, but lets a wrong
+   * payload pass its checksum more often (at most ListSize x 2^-16 of the reads whose most
+   * likely payload is wrong), and costs the false-alarm bound a factor of up to ListSize x (1 +
+   * 1/2 + ... + 1/ListSize) when the match is far down the list. 1 is plain maximum-likelihood
+   * decoding. References without a checksum read the most likely payload.
+   */
+  vtkSetClampMacro(ListSize, int, 1, 64);
+  vtkGetMacro(ListSize, int);
+  ///@}
+
+  ///@{
+  /**
    * Whether to remove, before correlating, the part of each coefficient change that a smooth
    * linear filter of the reference's own shape explains (smoothing, a residual rotation or
    * scale). The paper's detector does not; it is on by default, and the false-alarm bound holds
@@ -171,6 +190,7 @@ protected:
    */
   char* ExpectedMessage = nullptr;
   double FalseAlarmThreshold = 1e-6;
+  int ListSize = 16;
   bool RemoveShapeResponse = true;
   char* PaperChoices = nullptr;
   int Method = METHOD_FROM_REFERENCE;

@@ -83,6 +83,18 @@
           The largest false-alarm probability at which the mesh counts as watermarked.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ListSize"
+                         command="SetListSize"
+                         number_of_elements="1"
+                         default_values="16"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>
+          How many of the most likely payloads the decoder lists for the checksum to choose from.
+          A longer list reads weaker watermarks but lets a wrong message pass its checksum more
+          often; 1 reads the most likely payload alone.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RemoveShapeResponse"
                          command="SetRemoveShapeResponse"
                          number_of_elements="1"

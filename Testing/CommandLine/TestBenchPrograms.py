@@ -25,14 +25,30 @@ def run_json(*command):
 
 
 def check_codes(code):
-    points = {p["ebn0_db"]: p for p in run_json(code, "--trials", "400", "--json")}
+    trials = 400
+    points = {p["ebn0_db"]: {(r["code"], r["list_size"]): r for r in p["readings"]}
+              for p in run_json(code, "--trials", str(trials), "--json")}
     check(len(points) == 21, f"{len(points)} points")
+    repeat, conv = ("repetition", 1), ("convolutional", 1)
+    repeat_list, conv_list = ("repetition", 16), ("convolutional", 16)
     # Below its threshold the code loses more bits than repetition; above it, far fewer, and at
     # every point it decodes more payloads without an error.
-    check(points[-1.0]["ber_convolutional"] > points[-1.0]["ber_repetition"], f"{points[-1.0]}")
-    check(points[4.0]["ber_convolutional"] * 10 < points[4.0]["ber_repetition"], f"{points[4.0]}")
+    check(points[-1.0][conv]["ber"] > points[-1.0][repeat]["ber"], f"{points[-1.0]}")
+    check(points[4.0][conv]["ber"] * 10 < points[4.0][repeat]["ber"], f"{points[4.0]}")
+    wrong_verified = 0.0
     for point in points.values():
-        check(point["payload_error_convolutional"] <= point["payload_error_repetition"], f"{point}")
+        check(point[conv]["payload_error"] <= point[repeat]["payload_error"], f"{point}")
+        # The checksum choosing from a list of 16 never reads fewer payloads than the most
+        # likely payload alone, and rarely passes a wrong one: at most 16 x 2^-16 of the reads.
+        for alone, listed in ((repeat, repeat_list), (conv, conv_list)):
+            check(point[listed]["payload_error"] <= point[alone]["payload_error"], f"{point}")
+            check(point[alone]["wrong_verified"] == 0.0, f"{point}")
+            wrong_verified += point[listed]["wrong_verified"] * trials
+    check(wrong_verified <= 8, f"{wrong_verified} wrong payloads verified")
+    # About 1 dB of gain: at 2 dB the list reads at least half of the payloads the most likely
+    # one loses.
+    check(2 * points[2.0][conv_list]["payload_error"] <= points[2.0][conv]["payload_error"],
+          f"{points[2.0]}")
 
 
 def main(rays, remesh, code, data):

@@ -3,6 +3,7 @@
 """spectral-watermark, as a user runs it: exit codes, messages and files."""
 
 import json
+import math
 import os
 import pty
 import select
@@ -280,10 +281,11 @@ class CommandLine(unittest.TestCase):
         self.assertEqual(len(channel["part_gain"]), 4)
         self.assertEqual(len(channel["part_snr"]), 4)
         for key in ("detected", "verified", "message", "bits", "false_alarm_probability",
-                    "detection_score", "bit_errors", "patches"):
+                    "detection_score", "list_rank", "bit_errors", "patches"):
             self.assertIn(key, report)
         self.assertTrue(report["detected"])
         self.assertTrue(report["verified"])
+        self.assertEqual(report["list_rank"], 0)
         self.assertEqual(report["bit_errors"], 0)
         self.assertEqual(report["bits"], bin(0xdeadbeefcafe)[2:].zfill(48))
         self.assertGreater(len(report["patches"]), 0)
@@ -294,6 +296,18 @@ class CommandLine(unittest.TestCase):
                                "--no-align", "--json").stdout)
         self.assertFalse(wrong["detected"])
         self.assertFalse(wrong["verified"])
+        self.assertEqual(wrong["list_rank"], -1)
+        # The most likely payload alone: the same message, and a bound without the list's
+        # factor H_16 = 3.38.
+        alone = json.loads(run("extract", out, "--reference", ref, "--key", "cli key",
+                               "--no-align", "--list-size", "1", "--json").stdout)
+        self.assertEqual(alone["message"], report["message"])
+        self.assertAlmostEqual(report["log10_false_alarm_probability"]
+                               - alone["log10_false_alarm_probability"],
+                               math.log10(sum(1 / r for r in range(1, 17))), places=6)
+        refused = run("extract", out, "--reference", ref, "--key", "cli key", "--list-size", "0")
+        self.assertNotEqual(refused.returncode, 0)
+        self.assertIn("--list-size", refused.stderr)
         self.assertGreater(wrong["false_alarm_probability"], 1e-6)
         self.assertNotIn("bit_errors", wrong)
         self.assertNotIn("channel", wrong)

@@ -116,8 +116,9 @@ TEST(Extraction, TheChecksumVerifiesAnIntactMessageAndNotOneWithABitFlipped)
   EXPECT_TRUE(intact.detected);
   EXPECT_TRUE(intact.verified);
   // Negating every chip of one bit, in every patch and axis, flips that bit alone after
-  // decoding: still detected, no longer verified. Once for a message bit, once for a checksum
-  // bit.
+  // maximum-likelihood decoding (a list of 1): still detected, no longer verified. Once for a
+  // message bit, once for a checksum bit. With the default list the checksum may pick the intact
+  // payload back, but never verifies a wrong one.
   for (const Index flipped : { Index(5), Index(24 + 3) })
   {
     swm::SpectralResidual changed = residual;
@@ -131,10 +132,14 @@ TEST(Extraction, TheChecksumVerifiesAnIntactMessageAndNotOneWithABitFlipped)
         }
       }
     }
-    const swm::ExtractionResult r = swm::correlateWatermark(changed, chips, layout);
+    const swm::ExtractionResult r = swm::correlateWatermark(changed, chips, layout, 1e-6, 1);
     EXPECT_EQ(bitErrors(r.bits, intact.bits), 1);
     EXPECT_TRUE(r.detected);
     EXPECT_FALSE(r.verified) << "bit " << flipped;
+    EXPECT_EQ(r.listRank, -1);
+    const swm::ExtractionResult listed = swm::correlateWatermark(changed, chips, layout);
+    EXPECT_TRUE(listed.detected);
+    EXPECT_EQ(listed.verified, bitErrors(listed.bits, intact.bits) == 0) << "bit " << flipped;
   }
   // Another key is neither detected nor verified; a layout without a checksum never verifies.
   EXPECT_FALSE(
@@ -383,13 +388,17 @@ TEST(Extraction, TheConvolutionalCodeRoundTripsAndCorrectsWhatRepetitionLoses)
   EXPECT_FALSE(repeatedFlipped.verified);
 
   // White noise on the band's coefficients, the same draws for both codes, at the same number
-  // of coefficients. Where repetition loses about 1% of its bits, the code loses none. (At 3.5
-  // alpha, where repetition loses 2.3%, they lose as many; below that the code loses more: a
-  // rate-1/2 code gains only above its threshold, about 2 dB of energy per bit over noise.)
+  // of coefficients, each code read by its most likely payload (a list of 1). Where repetition
+  // loses about 1% of its bits, the code loses none. (At 3.5 alpha, where repetition loses 2.3%,
+  // they lose as many; below that the code loses more: a rate-1/2 code gains only above its
+  // threshold, about 2 dB of energy per bit over noise.) With the default list, the checksum
+  // picking, neither loses more.
   std::mt19937 random(7);
   std::normal_distribution<double> normal(0.0, 3.0 * s.layout.alpha);
   Index repetitionErrors = 0;
   Index codeErrors = 0;
+  Index repetitionListErrors = 0;
+  Index codeListErrors = 0;
   for (int draw = 0; draw < 20; ++draw)
   {
     swm::SpectralResidual noisyCoded = coded.residual;
@@ -403,13 +412,20 @@ TEST(Extraction, TheConvolutionalCodeRoundTripsAndCorrectsWhatRepetitionLoses)
         noisyRepeated.coefficients[p](i) += noise;
       }
     }
-    repetitionErrors +=
+    repetitionErrors += bitErrors(
+      swm::correlateWatermark(noisyRepeated, chips, repeated.layout, 1e-6, 1).message, s.message);
+    codeErrors += bitErrors(
+      swm::correlateWatermark(noisyCoded, chips, coded.layout, 1e-6, 1).message, s.message);
+    repetitionListErrors +=
       bitErrors(swm::correlateWatermark(noisyRepeated, chips, repeated.layout).message, s.message);
-    codeErrors +=
+    codeListErrors +=
       bitErrors(swm::correlateWatermark(noisyCoded, chips, coded.layout).message, s.message);
   }
   std::cout << "white noise, 20 draws of 24 bits: repetition " << repetitionErrors
-            << " bit errors, convolutional " << codeErrors << "\n";
+            << " bit errors, convolutional " << codeErrors << "; with the list "
+            << repetitionListErrors << " and " << codeListErrors << "\n";
   EXPECT_GE(repetitionErrors, 3);
   EXPECT_LE(4 * codeErrors, repetitionErrors);
+  EXPECT_LE(repetitionListErrors, repetitionErrors);
+  EXPECT_LE(codeListErrors, codeErrors);
 }

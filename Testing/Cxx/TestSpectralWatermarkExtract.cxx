@@ -14,6 +14,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -125,6 +126,83 @@ TEST(SpectralWatermarkExtract, BunnyRoundTripTableAndResidual)
     b.reference->GetFieldData()->GetArray("PatchCenterIds")->GetNumberOfTuples());
   EXPECT_EQ(coverage->GetRange()[0], 1.0);
   EXPECT_GT(correlation->GetRange()[0], 0.5);
+}
+
+namespace
+{
+
+/// Extraction of `suspect` against the bunny's reference with a list of `listSize`, by one
+/// filter, so that the reference's eigen-solves are made once.
+vtkSpectralWatermarkExtract* extractWithList(vtkPolyData* suspect, const char* key, int listSize)
+{
+  static const vtkNew<vtkSpectralWatermarkExtract> filter;
+  filter->SetReferenceData(bunny().reference);
+  filter->SetSuspectData(suspect);
+  filter->SetKey(key);
+  filter->SetExpectedMessage(BunnyMessage);
+  filter->SetListSize(listSize);
+  filter->Update();
+  return filter;
+}
+
+double fieldOf(vtkSpectralWatermarkExtract* filter, const char* name)
+{
+  vtkDataArray* array = filter->GetOutput(0)->GetFieldData()->GetArray(name);
+  return array ? array->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
+}
+
+} // namespace
+
+TEST(SpectralWatermarkExtract, TheChecksumChoosesFromAListOfTheMostLikelyPayloads)
+{
+  const Embedded& b = bunny();
+  ASSERT_EQ(b.errors, "");
+  // Intact, the most likely payload is the message: rank 0 with any list, and the bound pays
+  // H_16 = 1 + 1/2 + ... + 1/16 for the list it could have looked down.
+  const double aloneLog10 =
+    fieldOf(extractWithList(b.watermarked, "bunny key", 1), "Log10FalseAlarmProbability");
+  EXPECT_EQ(fieldOf(extractWithList(b.watermarked, "bunny key", 1), "ListRank"), 0.0);
+  vtkSpectralWatermarkExtract* listed = extractWithList(b.watermarked, "bunny key", 16);
+  EXPECT_EQ(fieldOf(listed, "ListRank"), 0.0);
+  EXPECT_EQ(fieldOf(listed, "Verified"), 1.0);
+  double harmonic = 0.0;
+  for (int r = 1; r <= 16; ++r)
+  {
+    harmonic += 1.0 / r;
+  }
+  EXPECT_NEAR(
+    fieldOf(listed, "Log10FalseAlarmProbability") - aloneLog10, std::log10(harmonic), 1e-9);
+  // Another key matches no checksum in the list.
+  EXPECT_EQ(fieldOf(extractWithList(b.watermarked, "another key", 16), "ListRank"), -1.0);
+  // Noise at the edge of what the code reads: the list never loses more, and reads some of what
+  // the most likely payload loses (measured: at 15.3% and 15.6% of the mean distance to the
+  // centroid, 5 bits lost alone, read at list ranks 5 and 12; from 15.9% both lose bits).
+  int aloneLost = 0;
+  int listedLost = 0;
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> cases = {
+    { "noise 15.3%", attack(b.watermarked, vtkMeshAttack::NOISE, 0.153) },
+    { "noise 15.6%", attack(b.watermarked, vtkMeshAttack::NOISE, 0.156) },
+    { "noise 15.9%", attack(b.watermarked, vtkMeshAttack::NOISE, 0.159) },
+    { "noise 16.2%", attack(b.watermarked, vtkMeshAttack::NOISE, 0.162) },
+    { "noise 16.5%", attack(b.watermarked, vtkMeshAttack::NOISE, 0.165) },
+    { "noise 16.8%", attack(b.watermarked, vtkMeshAttack::NOISE, 0.168) }
+  };
+  for (const auto& [name, suspect] : cases)
+  {
+    vtkSpectralWatermarkExtract* filter = extractWithList(suspect, "bunny key", 1);
+    const double lostAlone = fieldOf(filter, "BitErrors");
+    filter = extractWithList(suspect, "bunny key", 16);
+    const double lost = fieldOf(filter, "BitErrors");
+    std::cout << name << ": " << lostAlone << " bits lost alone, " << lost
+              << " with the list (rank " << fieldOf(filter, "ListRank") << ", verified "
+              << fieldOf(filter, "Verified") << ")\n";
+    EXPECT_LE(lost, lostAlone) << name;
+    EXPECT_EQ(fieldOf(filter, "Verified") == 1.0, lost == 0.0 && fieldOf(filter, "Detected") == 1.0)
+      << name;
+    aloneLost += lostAlone > 0.0 ? 1 : 0;
+    listedLost += lost > 0.0 ? 1 : 0;
+  }
+  EXPECT_LT(listedLost, aloneLost);
 }
 
 TEST(SpectralWatermarkExtract, SurvivesNoiseSmoothingAndQuantisation)

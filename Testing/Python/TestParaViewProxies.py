@@ -118,6 +118,8 @@ check(fields.GetAbstractArray("Message").GetValue(0) == "0xc0ffee", fields.GetAb
 check(fields.GetArray("Detected").GetValue(0) == 1, 'fields.GetArray("Detected").GetValue(0) == 1')
 check(fields.GetArray("BitErrors").GetValue(0) == 0, 'fields.GetArray("BitErrors").GetValue(0) == 0')
 check(fields.GetArray("Verified").GetValue(0) == 1, 'fields.GetArray("Verified").GetValue(0) == 1')
+check(extract.ListSize == 16, extract.ListSize)
+check(fields.GetArray("ListRank").GetValue(0) == 0, 'fields.GetArray("ListRank").GetValue(0) == 0')
 check(suspect.GetPointData().GetArray("WatermarkResidual") is not None, 'suspect.GetPointData().GetArray("WatermarkResidual") is not None')
 bits = servermanager.Fetch(extract, idx=1)
 # A row per payload bit: the 24 of the message, then the 16 of its checksum.

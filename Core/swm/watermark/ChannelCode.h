@@ -53,9 +53,24 @@ Bits encodeChannel(ChannelCode code, const Bits& payload);
 /**
  * The payload of `payloadBits` bits most likely sent, given a soft value per channel bit:
  * positive for a 1, negative for a 0, in proportion to the log-likelihood ratio, and 0 for an
- * erased bit. Throws swm::Error when the number of soft values is not channelLength().
+ * erased bit. Throws swm::Error when the number of soft values is not channelLength(). The first
+ * of decodeChannelList().
  */
 Bits decodeChannel(ChannelCode code, const std::vector<double>& soft, Index payloadBits);
+
+/// The most payloads decodeChannelList() keeps.
+constexpr Index MaximumListSize = 64;
+
+/**
+ * The `listSize` payloads most likely sent, most likely first (fewer when there are fewer
+ * payloads). Under the convolutional code it is a list Viterbi search; under repetition, the
+ * hard decisions and then those with the least reliable bits flipped. A checksum then picks the
+ * first payload that passes it (CRC-aided list decoding), which reads a payload whose most
+ * likely decoding is wrong in a few bits. Throws swm::Error as decodeChannel() does, and when
+ * `listSize` is not 1 to MaximumListSize.
+ */
+std::vector<Bits> decodeChannelList(
+  ChannelCode code, const std::vector<double>& soft, Index payloadBits, Index listSize);
 
 } // namespace swm
 

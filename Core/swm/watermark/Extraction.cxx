@@ -287,10 +287,21 @@ void readPayloadBits(const ChannelReading& channel, const Bits& codeword, Extrac
   }
 }
 
+/// 1 + 1/2 + ... + 1/n.
+double harmonicNumber(Index n)
+{
+  double sum = 0.0;
+  for (Index r = 1; r <= n; ++r)
+  {
+    sum += 1.0 / static_cast<double>(r);
+  }
+  return sum;
+}
+
 } // namespace
 
 ExtractionResult correlateWatermark(const SpectralResidual& residual, const ChipSequence& chips,
-  const WatermarkLayout& layout, double falseAlarmThreshold)
+  const WatermarkLayout& layout, double falseAlarmThreshold, Index listSize)
 {
   if (!(layout.alpha > 0.0) || layout.messageLength <= 0 ||
     (layout.checksumBits != 0 && layout.checksumBits != ChecksumBits) ||
@@ -306,7 +317,21 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
   ExtractionResult result;
   // Q_b is proportional to the log-likelihood ratio of channel bit b when the noise is alike
   // over the band: its mean and its variance both grow with its chips.
-  result.bits = decodeChannel(layout.code, channel.sum, m);
+  const std::vector<Bits> candidates =
+    decodeChannelList(layout.code, channel.sum, m, layout.checksumBits > 0 ? listSize : 1);
+  result.bits = candidates.front();
+  if (layout.checksumBits > 0)
+  {
+    for (size_t rank = 0; rank < candidates.size(); ++rank)
+    {
+      if (checksumMatches(candidates[rank]))
+      {
+        result.bits = candidates[rank];
+        result.listRank = static_cast<Index>(rank);
+        break;
+      }
+    }
+  }
   const Bits codeword = encodeChannel(layout.code, result.bits);
   readPayloadBits(channel, codeword, result, layout);
   result.patchCoverage = residual.coverage;
@@ -325,14 +350,19 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
   result.statistic = channel.statistic;
   result.score = result.statistic / static_cast<double>(channelBits);
   const double log10Energy = log10ChiSquareTailBound(result.statistic, channelBits);
-  const bool checksumOk = layout.checksumBits > 0 && checksumMatches(result.bits);
+  const bool checksumOk = result.listRank >= 0;
   // With a checksum, detection is the union of two tests at half the threshold each: the energy
-  // alone, and the energy with a matching checksum, which a mesh without the watermark gives
-  // with probability 2^-checksumBits at any energy (see extractWatermark()).
+  // alone, and the energy with a checksum that matches at list rank r, which a mesh without the
+  // watermark gives with probability at most 2^-checksumBits at each rank and any energy, so the
+  // second test pays r H_L for looking down a list of L (see extractWatermark()).
+  const double log10ListFactor = checksumOk
+    ? std::log10(static_cast<double>(result.listRank + 1) * harmonicNumber(listSize))
+    : 0.0;
   result.log10FalseAlarmProbability = layout.checksumBits == 0 ? log10Energy
     : checksumOk
-    ? std::min(
-        0.0, log10Energy + (1.0 - static_cast<double>(layout.checksumBits)) * std::log10(2.0))
+    ? std::min(0.0,
+        log10Energy + (1.0 - static_cast<double>(layout.checksumBits)) * std::log10(2.0) +
+          log10ListFactor)
     : std::min(0.0, log10Energy + std::log10(2.0));
   result.falseAlarmProbability = std::pow(10.0, result.log10FalseAlarmProbability);
   result.detected = result.log10FalseAlarmProbability <= std::log10(falseAlarmThreshold);

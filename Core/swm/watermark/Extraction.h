@@ -50,10 +50,15 @@ struct ExtractionResult
   /// Whether the false-alarm bound is at most the threshold asked for.
   bool detected = false;
   /// Whether the watermark is detected and the decoded checksum matches the decoded message, so
-  /// the message can be trusted bit for bit (a wrong payload passes with probability 2^-16). Always
-  /// false without a checksum. A detection that is not verified is still evidence of the key's
-  /// watermark; its message may hold errors.
+  /// the message can be trusted bit for bit (a wrong payload passes with probability at most
+  /// L 2^-16 for a list of L, see correlateWatermark()). Always false without a checksum. A
+  /// detection that is not verified is still evidence of the key's watermark; its message may
+  /// hold errors.
   bool verified = false;
+  /// Where in the decoder's list the payload whose checksum matches was found: 0 for the most
+  /// likely payload, -1 when none matched (`bits` is then the most likely one) or the layout has
+  /// no checksum.
+  Index listRank = -1;
   ///@{
   /// Per patch: its agreement with the decoded message (about 0.9 intact, 0 for noise), and
   /// the share of its vertices that were sampled.
@@ -110,9 +115,19 @@ constexpr Index ShapeResponseDegree = 4;
 void removeShapeResponse(
   Eigen::MatrixXd& change, const Eigen::MatrixXd& shape, const Eigen::VectorXd& eigenvalues);
 
-/// Correlates a residual with a key's chips and decides (see extractWatermark()).
+/// Payloads the decoder lists for the checksum to choose from by default (see
+/// correlateWatermark()).
+constexpr Index DefaultListSize = 16;
+
+/**
+ * Correlates a residual with a key's chips and decides (see extractWatermark()). With a
+ * checksum, the payload is the first of the decoder's `listSize` most likely payloads
+ * (decodeChannelList()) whose checksum matches, and the most likely one when none does. A
+ * list of 1 is plain maximum-likelihood decoding.
+ */
 ExtractionResult correlateWatermark(const SpectralResidual& residual, const ChipSequence& chips,
-  const WatermarkLayout& layout, double falseAlarmThreshold = 1e-6);
+  const WatermarkLayout& layout, double falseAlarmThreshold = 1e-6,
+  Index listSize = DefaultListSize);
 
 /**
  * Extraction and detection, Ohbuchi et al. (2002), section 2.3, for a suspect with the
@@ -145,12 +160,14 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
  * With a checksum, the checksum is evidence too. Flipping the chips of channel bit b flips the
  * sign of Q_b and nothing else, so under the null the signs of the Q_b are fair coins
  * independent of their sizes, and so of T; both decoders commute with flipping the signs of a
- * codeword, so the decoded payload is uniform and its checksum matches with probability
- * 2^-checksumBits, whatever T is. Detection is then the union of two tests at half the threshold
- * each: p_T alone, and p_T with a matching checksum, whose probability under the null is at
- * most p_T 2^-checksumBits. The false-alarm probability reported is the smallest threshold at
- * which the union detects: p_T 2^(1 - checksumBits) when the checksum matches and 2 p_T when it
- * does not (p_T itself without a checksum). The watermark is detected when it is at most
+ * codeword, so each payload of the decoder's list is uniform and its checksum matches with
+ * probability 2^-checksumBits, whatever T is. Detection is then the union of two tests at half
+ * the threshold each: p_T alone, and a checksum that matches at list rank r (1 for the most
+ * likely payload) with p_T r H_L 2^-checksumBits small, where H_L = 1 + 1/2 + ... + 1/L for a
+ * list of L: summed over the ranks, its probability under the null is at most the threshold it
+ * is held to. The false-alarm probability reported is the smallest threshold at which the union
+ * detects: p_T r H_L 2^(1 - checksumBits) when a checksum matches and 2 p_T when none does (p_T
+ * itself without a checksum). The watermark is detected when it is at most
  * `falseAlarmThreshold`, and verified when it is detected and the checksum matches.
  */
 ExtractionResult extractWatermark(const std::vector<Point3>& reference,

@@ -169,7 +169,9 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     in place or to share the reference's cells. Returns a dictionary with message, detected,
     verified (detected, and the message's checksum matches), alignment_ok (False when the
     alignment put much of the suspect off the reference, so that a failed read may be the
-    alignment's fault), score, false_alarm_probability and, when `expected` is given,
+    alignment's fault), score, false_alarm_probability, list_rank (where in the decoder's list
+    the payload whose checksum matched was found: 0 for the most likely, -1 for none) and, when
+    `expected` is given,
     bit_errors and channel: the share of the embedded amplitude left (gain), the energy per
     message bit over the noise density (eb_n0_db) and the bits a Gaussian channel of that gain
     and noise carries over the band (capacity_bits; below the message's bits it is out of
@@ -219,6 +221,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
         "alignment_ok": alignment_ok,
         "score": _field(out, "DetectionScore"),
         "false_alarm_probability": _field(out, "FalseAlarmProbability"),
+        "list_rank": int(_field(out, "ListRank")),
     }
     if expected:
         result["bit_errors"] = int(_field(out, "BitErrors"))
