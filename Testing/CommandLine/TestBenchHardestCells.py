@@ -16,11 +16,11 @@ import tempfile
 
 CELLS = ("cropping 50%", "subdivision Loop", "Laplacian smoothing 50")
 
-# Bits of 64 allowed to be lost per (model, cell); a missing entry is 0, the target.
+# The cells not at the target yet, with the bits of 64 lost in the committed report's run; a
+# missing entry is the target: 0 bits lost, and detected. The elephant's 50% crop reads every bit
+# but is not detected.
 MEASURED_LOSS = {
-    ("human", "cropping 50%"): 7,
-    ("elephant", "cropping 50%"): 16,
-    ("elephant", "subdivision Loop"): 14,
+    ("elephant", "cropping 50%"): 0,
     ("spot", "subdivision Loop"): 28,
 }
 SLACK = 4
@@ -50,12 +50,12 @@ for trial in trials:
     check(cell in CELLS, cell)
     check(trial["error"] == "", trial)
     lost = int(trial["bit_errors"])
-    measured = MEASURED_LOSS.get((model, cell), 0)
-    bound = measured + SLACK if measured else 0
+    at_target = (model, cell) not in MEASURED_LOSS
+    bound = 0 if at_target else MEASURED_LOSS[(model, cell)] + SLACK
     print("%s, %s: %d of 64 bits lost (bound %d), detected %s"
           % (model, cell, lost, bound, trial["detected"]))
     if lost > bound:
         failures.append("%s: %d bits lost, more than %d" % (cell, lost, bound))
-    if measured == 0 and trial["detected"] != "1":
+    if at_target and trial["detected"] != "1":
         failures.append("%s: not detected" % cell)
 check(not failures, "; ".join(failures))
