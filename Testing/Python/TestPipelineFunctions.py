@@ -55,9 +55,21 @@ check(found["bit_errors"] == 0 and found["detected"] and found["verified"], foun
 channel = found["channel"]
 check(0.1 < channel["gain"] < 1 and channel["capacity_bits"] > 36 and channel["eb_n0_db"] > 0,
       channel)
+check(found["list_rank"] == 0, found)
+alone = swm.extract(reference, attacked, key="python key", list_size=1)
+check(alone["message"] == found["message"] and alone["list_rank"] == 0, alone)
+# The bound of a list of 16 pays H_16 = 1 + 1/2 + ... + 1/16 for the payloads it could have tried.
+harmonic = sum(1 / r for r in range(1, 17))
+check(abs(found["false_alarm_probability"] / alone["false_alarm_probability"] / harmonic - 1)
+      < 1e-6, (found, alone))
+try:
+    swm.extract(reference, attacked, key="python key", list_size=0)
+    check(False, "list_size=0 was accepted")
+except ValueError as error:
+    check("list_size" in str(error), error)
 wrong = swm.extract(reference, attacked, key="other key")
 check("channel" not in wrong, wrong)
-check(not wrong["detected"] and not wrong["verified"], wrong)
+check(not wrong["detected"] and not wrong["verified"] and wrong["list_rank"] == -1, wrong)
 
 # A target visibility instead of a strength: met to 0.5%, and the reference records the strength.
 targeted, targeted_reference = swm.embed(bunny, key="python key", message="0xbadc0ffee",

@@ -161,7 +161,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
 
 
 def extract(reference, suspect, key, expected=None, align=True, resample=True, threads=0,
-            method=None, paper_choices=None):
+            method=None, paper_choices=None, list_size=None):
     """Read the watermark of `suspect` against `reference`.
 
     The suspect is first aligned to the reference and resampled onto its connectivity, as
@@ -178,7 +178,8 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     reach). The method is the one the reference records; naming the other one
     ("spectralwatermark" or "ohbuchi2002") is an error. paper_choices, as for embed(), follows
     the paper in the alignment's and the extraction's own choices (the layout's are the
-    reference's).
+    reference's). list_size (1 to 64; by default the filter's 16) is how many of the most likely
+    payloads the decoder lists for the checksum to choose from; 1 reads the most likely alone.
     """
     method_value = _method(method, from_reference=True)
     reference = _polydata(reference)
@@ -211,6 +212,10 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     filt.SetPaperChoices(_paper_choices(paper_choices))
     if expected:
         filt.SetExpectedMessage(expected)
+    if list_size is not None:
+        if not 1 <= int(list_size) <= 64:
+            raise ValueError("list_size is 1 to 64, not %r" % (list_size,))
+        filt.SetListSize(int(list_size))
     filt.SetNumberOfThreads(threads)
     _run(filt)
     out = filt.GetOutput(0)
