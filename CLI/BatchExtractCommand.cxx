@@ -50,6 +50,8 @@ struct Reading
   bool verified = false;
   std::string message;
   double falseAlarm = std::nan("");
+  /// Where in the decoder's list the checksum matched (see vtkSpectralWatermarkExtract).
+  int listRank = -1;
   std::string error;
 };
 
@@ -145,6 +147,7 @@ void readAll(const BatchExtractOptions& options, const std::string& key,
           r.verified = numberField(fields, "Verified") != 0.0;
           r.message = stringField(fields, "Message");
           r.falseAlarm = numberField(fields, "FalseAlarmProbability");
+          r.listRank = static_cast<int>(numberField(fields, "ListRank"));
         }
       }
       catch (const Interrupted&)
@@ -177,7 +180,7 @@ int print(const BatchExtractOptions& options, const std::vector<SuspectReport>& 
         { "verified", r.verified }, { "message", r.message },
         { "false_alarm_probability",
           std::isnan(r.falseAlarm) ? nlohmann::json() : nlohmann::json(r.falseAlarm) },
-        { "error", r.error } });
+        { "list_rank", r.listRank }, { "error", r.error } });
       if (r.detected)
       {
         char line[512];

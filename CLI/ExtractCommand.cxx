@@ -142,7 +142,8 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
       numberField(fields, "Verified") != 0.0
         ? (numberField(fields, "ListRank") > 0.0
               ? "verified: the checksum of a payload further down the decoder's list matches, so "
-                "every bit is right"
+                "every bit is right (a wrong one this far down passes with a chance of about 1 in "
+                "4,096 at the default list of 16)"
               : "verified: its checksum matches, so every bit is right")
         : "not verified: the checksum does not match (or the reference has none), so some bits "
           "may be wrong; the detection still stands");

@@ -362,6 +362,10 @@ int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request)
   return 1;
 }
 
+// The header states the core's list sizes without including it.
+static_assert(swm::DefaultListSize == 16 && swm::MaximumListSize == 64,
+  "vtkSpectralWatermarkExtract's ListSize default and range are the core's");
+
 //------------------------------------------------------------------------------
 void vtkSpectralWatermarkExtract::PrintSelf(ostream& os, vtkIndent indent)
 {

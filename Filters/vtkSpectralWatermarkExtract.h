@@ -46,8 +46,8 @@
  *
  * `Detected` (1 or 0) says whether the suspect carries this key's watermark, at the stated
  * false-alarm probability. `Verified` (1 or 0) says whether, besides, the decoded checksum
- * matches the decoded message, so the message is right bit for bit (up to a chance of ListSize
- * x 2^-16 when the most likely payload is wrong); it
+ * matches the decoded message, so the message is right bit for bit (up to a chance of about
+ * ListSize x 2^-16 when the most likely payload is wrong); it
  * is always 0 for references without a checksum (the paper's method, and references made before
  * checksums). Detected but not verified is still evidence of the watermark; its message holds
  * errors.
@@ -121,7 +121,7 @@ public:
    * How many of the most likely payloads the decoder lists for the checksum to choose from, 1
    * to 64; default 16 (swm::DefaultListSize). The first whose checksum matches is read, and the
    * most likely one when none does. A longer list reads weaker watermarks, but lets a wrong
-   * payload pass its checksum more often (at most ListSize x 2^-16 of the reads whose most
+   * payload pass its checksum more often (about ListSize x 2^-16 of the reads whose most
    * likely payload is wrong), and costs the false-alarm bound a factor of up to ListSize x (1 +
    * 1/2 + ... + 1/ListSize) when the match is far down the list. 1 is plain maximum-likelihood
    * decoding. References without a checksum read the most likely payload.

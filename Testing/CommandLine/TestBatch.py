@@ -177,7 +177,8 @@ def serial_checks():
     own = reports["small/mesh.off"]
     check(own["matched_by"] == "manifest" and len(own["readings"]) == 1, own)
     check(own["readings"][0]["detected"] and own["readings"][0]["verified"]
-          and own["readings"][0]["message"] == per_file["small/mesh.off"], own)
+          and own["readings"][0]["message"] == per_file["small/mesh.off"]
+          and own["readings"][0]["list_rank"] == 0, own)
     renamed = reports["elsewhere/renamed.obj"]
     check(renamed["matched_by"] == "search" and len(renamed["readings"]) == 3, renamed)
     carried = [r for r in renamed["readings"] if r["detected"]]
@@ -185,8 +186,8 @@ def serial_checks():
           and carried[0]["verified"] and carried[0]["message"] == per_file["more/deeper/spot.obj"],
           renamed)
     unmarked = reports["elsewhere/unmarked.off"]
-    check(len(unmarked["readings"]) == 3 and not any(r["detected"] for r in unmarked["readings"]),
-          unmarked)
+    check(len(unmarked["readings"]) == 3 and not any(r["detected"] for r in unmarked["readings"])
+          and all(r["list_rank"] == -1 for r in unmarked["readings"]), unmarked)
 
 
 def mpi_checks():

@@ -16,14 +16,15 @@ import tempfile
 
 CELLS = ("cropping 50%", "subdivision Loop", "Laplacian smoothing 50")
 
-# The cells not at the target yet, with the bits of 64 lost in the committed report's run; a
-# missing entry is the target: 0 bits lost, and detected. The elephant's 50% crop reads every bit
-# but is not detected.
+# The cells that lose bits yet, with the bits of 64 lost in the committed report's run; a missing
+# entry is the target, 0 bits lost.
 MEASURED_LOSS = {
-    ("elephant", "cropping 50%"): 0,
     ("spot", "subdivision Loop"): 28,
 }
 SLACK = 4
+# The cells read with no bit error but not detected yet (the elephant's 50% crop scores 1.36);
+# every other cell read with no bit error must be detected.
+NOT_DETECTED_YET = {("elephant", "cropping 50%")}
 
 
 def check(condition, what):
@@ -56,6 +57,6 @@ for trial in trials:
           % (model, cell, lost, bound, trial["detected"]))
     if lost > bound:
         failures.append("%s: %d bits lost, more than %d" % (cell, lost, bound))
-    if at_target and trial["detected"] != "1":
+    if at_target and (model, cell) not in NOT_DETECTED_YET and trial["detected"] != "1":
         failures.append("%s: not detected" % cell)
 check(not failures, "; ".join(failures))

@@ -144,7 +144,10 @@ TEST(Extraction, TheChecksumVerifiesAnIntactMessageAndNotOneWithABitFlipped)
   // Another key is neither detected nor verified; a layout without a checksum never verifies.
   EXPECT_FALSE(
     swm::correlateWatermark(residual, swm::ChipSequence("another key"), layout).verified);
-  EXPECT_FALSE(extract(s.points, "extraction key").verified);
+  const swm::ExtractionResult withoutChecksum = extract(s.points, "extraction key");
+  EXPECT_TRUE(withoutChecksum.detected);
+  EXPECT_FALSE(withoutChecksum.verified);
+  EXPECT_EQ(withoutChecksum.listRank, -1);
 }
 
 TEST(Extraction, SurvivesNoiseSmoothingAndQuantisation)

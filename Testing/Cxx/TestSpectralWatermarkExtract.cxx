@@ -197,8 +197,11 @@ TEST(SpectralWatermarkExtract, TheChecksumChoosesFromAListOfTheMostLikelyPayload
               << " with the list (rank " << fieldOf(filter, "ListRank") << ", verified "
               << fieldOf(filter, "Verified") << ")\n";
     EXPECT_LE(lost, lostAlone) << name;
-    EXPECT_EQ(fieldOf(filter, "Verified") == 1.0, lost == 0.0 && fieldOf(filter, "Detected") == 1.0)
-      << name;
+    // A verified message is right (BitErrors counts the message's bits, not the checksum's).
+    if (fieldOf(filter, "Verified") == 1.0)
+    {
+      EXPECT_EQ(lost, 0.0) << name;
+    }
     aloneLost += lostAlone > 0.0 ? 1 : 0;
     listedLost += lost > 0.0 ? 1 : 0;
   }

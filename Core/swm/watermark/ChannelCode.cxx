@@ -89,11 +89,13 @@ std::vector<Bits> listViterbiDecode(
       for (const unsigned int state : { target >> 1, (target >> 1) | (StateCount >> 1) })
       {
         const std::array<bool, 2> out = encoderOutput(state, bit);
-        const double branch = (out[0] ? s0 : -s0) + (out[1] ? s1 : -s1);
         for (size_t rank = 0; rank < count[state]; ++rank)
         {
-          merged.push_back({ paths[state * width + rank].metric + branch,
-            static_cast<unsigned char>(state), static_cast<unsigned char>(rank) });
+          // Summed in the order of the one-path search this replaced, so that a list of 1
+          // rounds as it did and reads the same payloads.
+          merged.push_back(
+            { paths[state * width + rank].metric + (out[0] ? s0 : -s0) + (out[1] ? s1 : -s1),
+              static_cast<unsigned char>(state), static_cast<unsigned char>(rank) });
         }
       }
       const size_t kept = std::min(merged.size(), width);

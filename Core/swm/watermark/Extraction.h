@@ -50,10 +50,11 @@ struct ExtractionResult
   /// Whether the false-alarm bound is at most the threshold asked for.
   bool detected = false;
   /// Whether the watermark is detected and the decoded checksum matches the decoded message, so
-  /// the message can be trusted bit for bit (a wrong payload passes with probability at most
-  /// L 2^-16 for a list of L, see correlateWatermark()). Always false without a checksum. A
-  /// detection that is not verified is still evidence of the key's watermark; its message may
-  /// hold errors.
+  /// the message can be trusted bit for bit: a wrong payload passes the CRC-16 with probability
+  /// about 2^-16, and the checksum tries up to L of them for a list of L (see
+  /// correlateWatermark()); errors of up to three bits and bursts of up to 16 never pass. Always
+  /// false without a checksum. A detection that is not verified is still evidence of the key's
+  /// watermark; its message may hold errors.
   bool verified = false;
   /// Where in the decoder's list the payload whose checksum matches was found: 0 for the most
   /// likely payload, -1 when none matched (`bits` is then the most likely one) or the layout has
@@ -161,8 +162,9 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
  * sign of Q_b and nothing else, so under the null the signs of the Q_b are fair coins
  * independent of their sizes, and so of T; both decoders commute with flipping the signs of a
  * codeword, so each payload of the decoder's list is uniform and its checksum matches with
- * probability 2^-checksumBits, whatever T is. Detection is then the union of two tests at half
- * the threshold each: p_T alone, and a checksum that matches at list rank r (1 for the most
+ * probability 2^-checksumBits, whatever T is (for soft values without exact ties, which only
+ * a suspect with nothing sampled gives, and T is then 0). Detection is then the union of two tests
+ * at half the threshold each: p_T alone, and a checksum that matches at list rank r (1 for the most
  * likely payload) with p_T r H_L 2^-checksumBits small, where H_L = 1 + 1/2 + ... + 1/L for a
  * list of L: summed over the ranks, its probability under the null is at most the threshold it
  * is held to. The false-alarm probability reported is the smallest threshold at which the union
