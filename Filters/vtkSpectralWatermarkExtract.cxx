@@ -25,7 +25,9 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 vtkStandardNewMacro(vtkSpectralWatermarkExtract);
 
@@ -87,9 +89,11 @@ void addResultFields(
   }
   fields->AddArray(swm::bridge::newStringArray("Message", swm::formatHex(result.message)));
   fields->AddArray(swm::bridge::newStringArray("Bits", swm::formatBits(result.message)));
-  for (const auto& [name, value] : { std::make_pair("Detected", result.detected ? 1 : 0),
-         std::make_pair("Verified", result.verified ? 1 : 0),
-         std::make_pair("ListRank", static_cast<int>(result.listRank)) })
+  const std::array<std::pair<const char*, int>, 3> integers = {
+    { { "Detected", result.detected ? 1 : 0 }, { "Verified", result.verified ? 1 : 0 },
+      { "ListRank", static_cast<int>(result.listRank) } }
+  };
+  for (const auto& [name, value] : integers)
   {
     auto field = vtkSmartPointer<vtkIntArray>::New();
     field->SetName(name);
