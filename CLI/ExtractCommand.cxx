@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace swmcli
@@ -138,15 +139,19 @@ void printText(const ExtractOptions& options, vtkFieldData* fields, const Steps&
   }
   if (detected)
   {
-    std::printf("message %s\n",
-      numberField(fields, "Verified") != 0.0
-        ? (numberField(fields, "ListRank") > 0.0
-              ? "verified: the checksum of a payload further down the decoder's list matches, so "
-                "every bit is right (a wrong one this far down passes with a chance of about 1 in "
-                "4,096 at the default list of 16)"
-              : "verified: its checksum matches, so every bit is right")
-        : "not verified: the checksum does not match (or the reference has none), so some bits "
-          "may be wrong; the detection still stands");
+    std::string verification = "not verified: the checksum does not match (or the reference "
+                               "has none), so some bits may be wrong; the detection still stands";
+    if (numberField(fields, "Verified") != 0.0)
+    {
+      verification = numberField(fields, "ListRank") > 0.0
+        ? "verified: the checksum of a payload further down the decoder's list matches, so every "
+          "bit is right (with a list of " +
+          std::to_string(options.read.listSize) +
+          ", a wrong one passes with a chance of about 1 in " +
+          std::to_string((1 << 16) / options.read.listSize) + ")"
+        : "verified: its checksum matches, so every bit is right";
+    }
+    std::printf("message %s\n", verification.c_str());
   }
   std::printf("score:   %.4g (mean squared normalised bit correlation; 1 on average without "
               "this key's watermark)\n",

@@ -74,8 +74,8 @@ Rates simulate(
       soft[b] += (channel[b] ? 1.0 : -1.0) + noise(random);
     }
     const std::vector<swm::Bits> list = swm::decodeChannelList(layout.code, soft, m, listSize);
-    const auto matching = std::find_if(list.begin(), list.end(), swm::checksumMatches);
-    const swm::Bits& decoded = matching != list.end() ? *matching : list.front();
+    const swm::Index matching = swm::firstMatchingChecksum(list);
+    const swm::Bits& decoded = list[static_cast<size_t>(std::max<swm::Index>(matching, 0))];
     long long errors = 0;
     for (swm::Index i = 0; i < m; ++i)
     {
@@ -83,7 +83,7 @@ Rates simulate(
     }
     wrongBits += errors;
     wrongPayloads += errors > 0 ? 1 : 0;
-    wrongVerified += errors > 0 && matching != list.end() ? 1 : 0;
+    wrongVerified += errors > 0 && matching >= 0 ? 1 : 0;
   }
   const auto share = [trials](long long count)
   { return static_cast<double>(count) / static_cast<double>(trials); };

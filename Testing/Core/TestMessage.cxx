@@ -77,3 +77,15 @@ TEST(Message, TheChecksumCatchesEveryErrorOfUpToThreeBits)
   EXPECT_EQ(missed, 0u);
   EXPECT_FALSE(swm::checksumMatches(swm::Bits(swm::ChecksumBits, true)));
 }
+
+TEST(Message, TheChecksumChoosesTheFirstPayloadOfAListThatPassesIt)
+{
+  const swm::Bits right = swm::withChecksum(swm::parseMessage("0xc0ffee"));
+  swm::Bits wrong = right;
+  wrong[5] = !wrong[5];
+  const swm::Bits other = swm::withChecksum(swm::parseMessage("0xbadbad"));
+  EXPECT_EQ(swm::firstMatchingChecksum({ wrong, right, other }), 1);
+  EXPECT_EQ(swm::firstMatchingChecksum({ other, right }), 0);
+  EXPECT_EQ(swm::firstMatchingChecksum({ wrong, wrong }), -1);
+  EXPECT_EQ(swm::firstMatchingChecksum({}), -1);
+}

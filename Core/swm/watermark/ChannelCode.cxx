@@ -83,8 +83,8 @@ std::vector<Bits> listViterbiDecode(
       {
         continue;
       }
-      // The two predecessors' lists, each sorted, merged. Ties go to the lower predecessor,
-      // then to the better rank, so the result never depends on rounding order.
+      // The two predecessors' lists, merged. Ties go to the lower predecessor, then to the
+      // better rank, so that equal metrics always keep the same paths.
       merged.clear();
       for (const unsigned int state : { target >> 1, (target >> 1) | (StateCount >> 1) })
       {

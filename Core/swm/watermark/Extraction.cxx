@@ -319,19 +319,8 @@ ExtractionResult correlateWatermark(const SpectralResidual& residual, const Chip
   // over the band: its mean and its variance both grow with its chips.
   const std::vector<Bits> candidates =
     decodeChannelList(layout.code, channel.sum, m, layout.checksumBits > 0 ? listSize : 1);
-  result.bits = candidates.front();
-  if (layout.checksumBits > 0)
-  {
-    for (size_t rank = 0; rank < candidates.size(); ++rank)
-    {
-      if (checksumMatches(candidates[rank]))
-      {
-        result.bits = candidates[rank];
-        result.listRank = static_cast<Index>(rank);
-        break;
-      }
-    }
-  }
+  result.listRank = layout.checksumBits > 0 ? firstMatchingChecksum(candidates) : -1;
+  result.bits = candidates[static_cast<size_t>(std::max<Index>(result.listRank, 0))];
   const Bits codeword = encodeChannel(layout.code, result.bits);
   readPayloadBits(channel, codeword, result, layout);
   result.patchCoverage = residual.coverage;

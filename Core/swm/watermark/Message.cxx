@@ -4,6 +4,7 @@
 
 #include <boost/crc.hpp>
 
+#include <algorithm>
 #include <cctype>
 
 namespace swm
@@ -109,6 +110,12 @@ bool checksumMatches(const Bits& payload)
   }
   const Bits message(payload.begin(), payload.end() - ChecksumBits);
   return checksum(message) == Bits(payload.end() - ChecksumBits, payload.end());
+}
+
+Index firstMatchingChecksum(const std::vector<Bits>& payloads)
+{
+  const auto match = std::find_if(payloads.begin(), payloads.end(), checksumMatches);
+  return match == payloads.end() ? -1 : static_cast<Index>(match - payloads.begin());
 }
 
 } // namespace swm

@@ -46,6 +46,10 @@ Bits withChecksum(const Bits& message);
  */
 bool checksumMatches(const Bits& payload);
 
+/// Where the first payload whose checksum matches is in `payloads` (a decoder's list, most likely
+/// first), or -1 when none does: the checksum's choice in CRC-aided list decoding.
+Index firstMatchingChecksum(const std::vector<Bits>& payloads);
+
 } // namespace swm
 
 #endif
