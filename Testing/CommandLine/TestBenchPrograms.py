@@ -39,7 +39,7 @@ def check_codes(code):
     for point in points.values():
         check(point[conv]["payload_error"] <= point[repeat]["payload_error"], f"{point}")
         # The checksum choosing from a list of 16 never reads fewer payloads than the most
-        # likely payload alone, and rarely passes a wrong one: at most 16 x 2^-16 of the reads.
+        # likely payload alone, and rarely passes a wrong one: about 16 x 2^-16 of the reads.
         for alone, listed in ((repeat, repeat_list), (conv, conv_list)):
             check(point[listed]["payload_error"] <= point[alone]["payload_error"], f"{point}")
             check(point[alone]["wrong_verified"] == 0.0, f"{point}")
