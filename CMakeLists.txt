@@ -69,7 +69,7 @@ else ()
 endif ()
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms
-  FiltersCore FiltersGeneral FiltersModeling
+  FiltersCore FiltersGeneral FiltersModeling ParallelCore
   FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser
   # `batch` spreads its files over MPI ranks where VTK has MPI (ParaView's does).
   OPTIONAL_COMPONENTS ParallelMPI)

@@ -10,10 +10,16 @@
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkVersionMacros.h"
 
+#include <algorithm>
 #include <new>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -37,10 +43,17 @@ vtkSpectralWatermarkAlgorithm::vtkSpectralWatermarkAlgorithm(
 {
   // The stage a progress display names while it runs (the command line's, for one).
   this->SetProgressText(action);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 //------------------------------------------------------------------------------
-vtkSpectralWatermarkAlgorithm::~vtkSpectralWatermarkAlgorithm() = default;
+vtkSpectralWatermarkAlgorithm::~vtkSpectralWatermarkAlgorithm()
+{
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkSpectralWatermarkAlgorithm, Controller, vtkMultiProcessController);
 
 //------------------------------------------------------------------------------
 int vtkSpectralWatermarkAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
@@ -66,6 +79,93 @@ bool vtkSpectralWatermarkAlgorithm::ReportProgress(double fraction)
 
 //------------------------------------------------------------------------------
 vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()) && this->Controller &&
+    this->Controller->GetNumberOfProcesses() > 1)
+  {
+    return this->ProcessGathered(this->Controller, request, inputVector, outputVector);
+  }
+  return this->ProcessLocally(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(vtkMultiProcessController* controller,
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Every rank gathers every input onto rank 0, in the same order, so the collective calls
+  // match; the pipeline runs this request on all ranks together.
+  const bool root = controller->GetLocalProcessId() == 0;
+  std::vector<std::pair<vtkInformation*, vtkSmartPointer<vtkDataObject>>> replaced;
+  int split = 0; // ranks that hold part of one input, when more than one does
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
+         ++c)
+    {
+      vtkInformation* info = inputVector[port]->GetInformationObject(c);
+      vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
+      std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+      controller->Gather(piece, pieces, 0);
+      if (!root)
+      {
+        continue;
+      }
+      std::vector<vtkSmartPointer<vtkDataObject>> held;
+      for (const auto& received : pieces)
+      {
+        auto* mesh = vtkPolyData::SafeDownCast(received);
+        if (mesh && (mesh->GetNumberOfPoints() > 0 || mesh->GetNumberOfCells() > 0))
+        {
+          held.push_back(received);
+        }
+      }
+      if (held.size() > 1)
+      {
+        split = std::max(split, static_cast<int>(held.size()));
+      }
+      else if (held.size() == 1 && held[0] != piece)
+      {
+        replaced.emplace_back(info, piece);
+        info->Set(vtkDataObject::DATA_OBJECT(), held[0]);
+      }
+    }
+  }
+  controller->Broadcast(&split, 1, 0);
+  int result = 1;
+  if (split > 0)
+  {
+    // A mesh cut into pieces cannot be put back in its serial order without global ids; doing
+    // each piece alone would give a different watermark on every rank count.
+    if (root)
+    {
+      this->Fail("an input is split over " + std::to_string(split) + " of " +
+        std::to_string(controller->GetNumberOfProcesses()) +
+        " MPI ranks; SpectralWatermark's filters need each input whole on one rank (do not "
+        "redistribute the mesh before them)");
+    }
+    result = 0;
+  }
+  else if (root)
+  {
+    result = this->ProcessLocally(request, inputVector, outputVector);
+  }
+  for (const auto& [info, piece] : replaced)
+  {
+    info->Set(vtkDataObject::DATA_OBJECT(), piece);
+  }
+  // Every rank ends the request as rank 0 did, so that the pipeline stays in step: a rank whose
+  // filter failed would skip the next filter's collective calls.
+  controller->Broadcast(&result, 1, 0);
+  if (!root)
+  {
+    emptyOutputs(this, outputVector);
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessLocally(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The core throws on what it cannot do; nothing above RequestData() holds state to unwind.
@@ -139,4 +239,5 @@ void vtkSpectralWatermarkAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Controller: " << static_cast<void*>(this->Controller) << "\n";
 }

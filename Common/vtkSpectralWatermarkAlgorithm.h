@@ -24,6 +24,11 @@
  *   warning. Every message goes through vtkErrorMacro or vtkWarningMacro, where ParaView's
  *   output window, vtkMessageCollector (the command-line program and the Python helpers) and any
  *   other observer find it.
+ * - **MPI ranks.** Under pvbatch or pvserver with several ranks, each filter gathers its inputs
+ *   onto rank 0 and does its work there, so the result is the serial one, bit for bit; the
+ *   other ranks' outputs are empty, and they end each request as rank 0 does. An input that is
+ *   spread over several ranks (after RedistributeDataSet, for one) is refused with an error: its
+ *   pieces would need global ids to be put back in the serial order, which is not done yet.
  *
  * @sa vtkMessageCollector vtkSpectralWatermarkKeyedAlgorithm
  */
@@ -35,6 +40,8 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For Fail()
+
+class vtkMultiProcessController;
 
 #ifndef __VTK_WRAP__
 namespace swm
@@ -73,6 +80,17 @@ public:
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * The processes the filter works with: by default the global controller when the filter is
+   * made (pvbatch's and pvserver's MPI ranks). With several processes, RequestData() is
+   * collective: the inputs are gathered onto process 0, which does the work (see the class
+   * description). nullptr makes every process work alone on its own input.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
   /**
@@ -126,10 +144,20 @@ protected:
 
   /// Threads; see SetNumberOfThreads().
   int NumberOfThreads = 0;
+  /// See SetController().
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkSpectralWatermarkAlgorithm(const vtkSpectralWatermarkAlgorithm&) = delete;
   void operator=(const vtkSpectralWatermarkAlgorithm&) = delete;
+
+  /// ProcessRequest() on this process alone, with the errors of the class description.
+  vtkTypeBool ProcessLocally(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  /// RequestData() with several MPI ranks: the inputs gathered onto rank 0, which does the work
+  /// (see the class description).
+  vtkTypeBool ProcessGathered(vtkMultiProcessController* controller, vtkInformation* request,
+    vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
   std::string Action;
   std::string AbortedWork;

@@ -44,6 +44,33 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
       "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewProxies.py"
       "$<TARGET_FILE:SpectralWatermark>" "${SWM_DATA_DIR}")
   set_tests_properties(paraview.pvbatch PROPERTIES LABELS "paraview")
+  # The same proxies in pvbatch on two MPI ranks: each filter gathers its input onto rank 0.
+  set(swm_mpi_as_root "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if (MPIEXEC_EXECUTABLE)
+    add_test(NAME mpi.pvbatch
+      COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
+        "${SWM_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewProxies.py"
+        "$<TARGET_FILE:SpectralWatermark>" "${SWM_DATA_DIR}")
+    set_tests_properties(mpi.pvbatch PROPERTIES
+      ENVIRONMENT "${swm_mpi_as_root}" LABELS "mpi;paraview")
+  endif ()
+  # A pvpython client on pvserver (Connect, the plugin loaded with remote=True): one rank, and
+  # two under mpiexec, against the builtin session bit for bit.
+  find_program(SWM_PVSERVER pvserver REQUIRED)
+  add_test(NAME paraview.pvserver
+    COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestServerSession.py"
+      "$<TARGET_FILE:SpectralWatermark>" "${SWM_DATA_DIR}" "${SWM_PVSERVER}")
+  set_tests_properties(paraview.pvserver PROPERTIES LABELS "paraview" TIMEOUT 600)
+  if (MPIEXEC_EXECUTABLE)
+    add_test(NAME mpi.pvserver
+      COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestServerSession.py"
+        "$<TARGET_FILE:SpectralWatermark>" "${SWM_DATA_DIR}" "${SWM_PVSERVER}"
+        "${MPIEXEC_EXECUTABLE}")
+    set_tests_properties(mpi.pvserver PROPERTIES LABELS "mpi;paraview" TIMEOUT 600)
+  endif ()
   add_test(NAME paraview.proxy-names
     COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestProxyNames.py"
