@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpectralWatermarkAlgorithm.h"
 
+#include "swmPieceMerge.h"
 #include "swmVTKBridge.h"
 
 #include "swm/Types.h"
@@ -15,7 +16,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkVersionMacros.h"
 
-#include <algorithm>
 #include <new>
 #include <string>
 #include <utility>
@@ -97,7 +97,7 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(vtkMultiProcessContro
   // match; the pipeline runs this request on all ranks together.
   const bool root = controller->GetLocalProcessId() == 0;
   std::vector<std::pair<vtkInformation*, vtkSmartPointer<vtkDataObject>>> replaced;
-  int split = 0; // ranks that hold part of one input, when more than one does
+  std::string unmerged; // why an input spread over the ranks cannot be put together
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
   {
     for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
@@ -111,38 +111,43 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(vtkMultiProcessContro
       {
         continue;
       }
-      std::vector<vtkSmartPointer<vtkDataObject>> held;
+      std::vector<vtkPolyData*> held;
       for (const auto& received : pieces)
       {
         auto* mesh = vtkPolyData::SafeDownCast(received);
         if (mesh && (mesh->GetNumberOfPoints() > 0 || mesh->GetNumberOfCells() > 0))
         {
-          held.push_back(received);
+          held.push_back(mesh);
         }
       }
+      vtkSmartPointer<vtkPolyData> whole = held.size() == 1 ? held[0] : nullptr;
       if (held.size() > 1)
       {
-        split = std::max(split, static_cast<int>(held.size()));
+        // Watermarking each piece alone would give another watermark for every rank count; the
+        // pieces are put back in the serial order instead, which needs their global ids.
+        whole = vtkSmartPointer<vtkPolyData>::New();
+        const std::string why = swm::bridge::mergePiecesByGlobalIds(held, whole);
+        if (!why.empty() && unmerged.empty())
+        {
+          unmerged = "an input is spread over " + std::to_string(held.size()) + " of " +
+            std::to_string(controller->GetNumberOfProcesses()) + " MPI ranks, and " + why;
+        }
       }
-      else if (held.size() == 1 && held[0] != piece)
+      if (whole && whole != piece)
       {
         replaced.emplace_back(info, piece);
-        info->Set(vtkDataObject::DATA_OBJECT(), held[0]);
+        info->Set(vtkDataObject::DATA_OBJECT(), whole);
       }
     }
   }
-  controller->Broadcast(&split, 1, 0);
+  int failed = unmerged.empty() ? 0 : 1;
+  controller->Broadcast(&failed, 1, 0);
   int result = 1;
-  if (split > 0)
+  if (failed)
   {
-    // A mesh cut into pieces cannot be put back in its serial order without global ids; doing
-    // each piece alone would give a different watermark on every rank count.
     if (root)
     {
-      this->Fail("an input is split over " + std::to_string(split) + " of " +
-        std::to_string(controller->GetNumberOfProcesses()) +
-        " MPI ranks; SpectralWatermark's filters need each input whole on one rank (do not "
-        "redistribute the mesh before them)");
+      this->Fail(unmerged);
     }
     result = 0;
   }

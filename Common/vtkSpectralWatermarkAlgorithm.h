@@ -25,10 +25,12 @@
  *   output window, vtkMessageCollector (the command-line program and the Python helpers) and any
  *   other observer find it.
  * - **MPI ranks.** Under pvbatch or pvserver with several ranks, each filter gathers its inputs
- *   onto rank 0 and does its work there, so the result is the serial one, bit for bit; the
- *   other ranks' outputs are empty, and they end each request as rank 0 does. An input that is
- *   spread over several ranks (after RedistributeDataSet, for one) is refused with an error: its
- *   pieces would need global ids to be put back in the serial order, which is not done yet.
+ *   onto rank 0 and does its work there; the other ranks' outputs are empty, and they end each
+ *   request as rank 0 does. An input spread over several ranks (after RedistributeDataSet, for
+ *   one) is put back together in the order of its global point and cell ids, so with the ids of
+ *   the whole mesh (ParaView's Generate Global Ids before the redistribution) the result is the
+ *   serial one, bit for bit. Without global ids such an input is refused with an error, since
+ *   watermarking each piece alone would give another watermark for every rank count.
  *
  * @sa vtkMessageCollector vtkSpectralWatermarkKeyedAlgorithm
  */

@@ -53,6 +53,7 @@ add_executable(swmFilterTests
   Cxx/TestMeshDistortion.cxx
   Cxx/TestMeshFileIO.cxx
   Cxx/TestOFFMeshReader.cxx
+  Cxx/TestPieceMerge.cxx
   Cxx/TestProgressAndAbort.cxx
   Cxx/TestRobustXMLPolyDataReader.cxx
   Cxx/TestSpectralWatermarkEmbed.cxx

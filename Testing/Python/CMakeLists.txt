@@ -70,6 +70,13 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
         "$<TARGET_FILE:SpectralWatermark>" "${SWM_DATA_DIR}" "${SWM_PVSERVER}"
         "${MPIEXEC_EXECUTABLE}")
     set_tests_properties(mpi.pvserver PROPERTIES LABELS "mpi;paraview" TIMEOUT 600)
+    # The whole pipeline in pvbatch on two ranks, the mesh and the suspect redistributed, against
+    # the serial pvbatch run bit for bit.
+    add_test(NAME mpi.pvbatch-redistributed
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPipeline.py"
+        "${SWM_PVBATCH}" "${MPIEXEC_EXECUTABLE}" "$<TARGET_FILE:SpectralWatermark>"
+        "${SWM_DATA_DIR}/bunny_libigl_3485v.off")
+    set_tests_properties(mpi.pvbatch-redistributed PROPERTIES LABELS "mpi;paraview" TIMEOUT 900)
   endif ()
   add_test(NAME paraview.proxy-names
     COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering

@@ -3,8 +3,9 @@
 """A pvpython client drives the whole pipeline on a pvserver (one rank, or several under
 mpiexec) with the plugin loaded on the server (remote=True), and gets what the builtin session
 gets, bit for bit: the published mesh, the reference and the extraction's field data. With
-several ranks, a mesh that RedistributeDataSet spread over them is refused with an error, not
-watermarked piece by piece.
+several ranks, a mesh that RedistributeDataSet spread over them without global point ids is
+refused with an error, not watermarked piece by piece (TestDistributedPipeline.py runs one with
+them).
 
     pvpython TestServerSession.py PLUGIN DATA_DIR PVSERVER [MPIEXEC]
 """
@@ -121,8 +122,8 @@ try:
                                              got["extraction fields"]["BitErrors"][0]))
 
     if ranks > 1:
-        # Spread over the ranks, the mesh is refused: an error and empty outputs on every
-        # rank, and no rank waits for another.
+        # Spread over the ranks without global point ids, the mesh is refused: an error and
+        # empty outputs on every rank, and no rank waits for another.
         spread = RedistributeDataSet(Input=OFFMeshReader(FileName=mesh_path))
         refused = WatermarkPatches(Input=ExtractSurface(Input=spread), PatchSize=1000)
         refused.UpdatePipeline()

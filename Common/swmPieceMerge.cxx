@@ -1,0 +1,165 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "swmPieceMerge.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDataSetAttributesFieldList.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+
+namespace swm
+{
+namespace bridge
+{
+
+namespace
+{
+
+/// A point or cell of one piece, under its global id.
+struct Entry
+{
+  vtkIdType id;
+  int piece;
+  vtkIdType local;
+};
+
+bool before(const Entry& a, const Entry& b)
+{
+  return a.id < b.id || (a.id == b.id && a.piece < b.piece);
+}
+
+/// The arrays every piece has, for the points or the cells.
+template <typename Attributes>
+void sharedFields(const std::vector<vtkPolyData*>& pieces, Attributes attributes,
+  vtkDataSetAttributes::FieldList& fields)
+{
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    if (p == 0)
+    {
+      fields.InitializeFieldList(attributes(pieces[p]));
+    }
+    else
+    {
+      fields.IntersectFieldList(attributes(pieces[p]));
+    }
+  }
+}
+
+} // namespace
+
+std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkPolyData* merged)
+{
+  std::vector<Entry> points;
+  std::vector<Entry> cells;
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    vtkPolyData* piece = pieces[p];
+    vtkDataArray* pointIds = piece->GetPointData()->GetGlobalIds();
+    vtkDataArray* cellIds = piece->GetCellData()->GetGlobalIds();
+    if (!pointIds || !cellIds)
+    {
+      return "its pieces carry no global point and cell ids (ParaView's Generate Global Ids "
+             "filter gives them, before RedistributeDataSet)";
+    }
+    if (piece->GetNumberOfVerts() + piece->GetNumberOfLines() + piece->GetNumberOfStrips() > 0)
+    {
+      return "a piece has cells other than polygons";
+    }
+    for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+    {
+      points.push_back({ static_cast<vtkIdType>(pointIds->GetTuple1(i)), static_cast<int>(p), i });
+    }
+    vtkUnsignedCharArray* ghosts = piece->GetCellGhostArray();
+    for (vtkIdType c = 0; c < piece->GetNumberOfCells(); ++c)
+    {
+      if (!ghosts || !(ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
+      {
+        cells.push_back({ static_cast<vtkIdType>(cellIds->GetTuple1(c)), static_cast<int>(p), c });
+      }
+    }
+  }
+  std::sort(points.begin(), points.end(), before);
+  std::sort(cells.begin(), cells.end(), before);
+
+  // Points: the first copy of each global id; every other copy must agree with it.
+  std::vector<std::vector<vtkIdType>> toMerged(pieces.size());
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    toMerged[p].assign(static_cast<size_t>(pieces[p]->GetNumberOfPoints()), -1);
+  }
+  vtkDataSetAttributes::FieldList pointFields(static_cast<int>(pieces.size()));
+  sharedFields(
+    pieces, [](vtkPolyData* piece) { return piece->GetPointData(); }, pointFields);
+  vtkNew<vtkPoints> mergedPoints;
+  mergedPoints->SetDataType(pieces[0]->GetPoints()->GetDataType());
+  merged->Initialize();
+  merged->GetPointData()->CopyGlobalIdsOn();
+  merged->GetCellData()->CopyGlobalIdsOn();
+  merged->GetPointData()->CopyAllocate(pointFields, static_cast<vtkIdType>(points.size()));
+  vtkIdType count = 0;
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    const Entry& entry = points[k];
+    double xyz[3];
+    pieces[entry.piece]->GetPoint(entry.local, xyz);
+    if (k > 0 && entry.id == points[k - 1].id)
+    {
+      double first[3];
+      mergedPoints->GetPoint(count - 1, first);
+      if (xyz[0] != first[0] || xyz[1] != first[1] || xyz[2] != first[2])
+      {
+        return "two pieces give global point id " + std::to_string(entry.id) +
+          " different coordinates";
+      }
+      toMerged[entry.piece][entry.local] = count - 1;
+      continue;
+    }
+    mergedPoints->InsertNextPoint(xyz);
+    merged->GetPointData()->CopyData(
+      pointFields, pieces[entry.piece]->GetPointData(), entry.piece, entry.local, count);
+    toMerged[entry.piece][entry.local] = count++;
+  }
+  merged->SetPoints(mergedPoints);
+
+  // Polygons: each global cell id once, in its order.
+  vtkDataSetAttributes::FieldList cellFields(static_cast<int>(pieces.size()));
+  sharedFields(
+    pieces, [](vtkPolyData* piece) { return piece->GetCellData(); }, cellFields);
+  merged->GetCellData()->CopyAllocate(cellFields, static_cast<vtkIdType>(cells.size()));
+  vtkNew<vtkCellArray> polygons;
+  vtkNew<vtkIdList> cellPoints;
+  vtkIdType cellCount = 0;
+  for (size_t k = 0; k < cells.size(); ++k)
+  {
+    const Entry& entry = cells[k];
+    if (k > 0 && entry.id == cells[k - 1].id)
+    {
+      continue;
+    }
+    pieces[entry.piece]->GetCellPoints(entry.local, cellPoints);
+    for (vtkIdType i = 0; i < cellPoints->GetNumberOfIds(); ++i)
+    {
+      cellPoints->SetId(i, toMerged[entry.piece][cellPoints->GetId(i)]);
+    }
+    polygons->InsertNextCell(cellPoints);
+    merged->GetCellData()->CopyData(
+      cellFields, pieces[entry.piece]->GetCellData(), entry.piece, entry.local, cellCount++);
+  }
+  merged->SetPolys(polygons);
+  merged->GetFieldData()->ShallowCopy(pieces[0]->GetFieldData());
+  return "";
+}
+
+} // namespace bridge
+} // namespace swm

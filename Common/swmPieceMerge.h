@@ -1,0 +1,32 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef swmPieceMerge_h
+#define swmPieceMerge_h
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace swm
+{
+namespace bridge
+{
+
+/**
+ * Puts the pieces of one polygon mesh, spread over MPI ranks (by RedistributeDataSet, for one),
+ * back together in the order of their global ids: the points sorted by global point id, each
+ * once, and the polygons sorted by global cell id, each once, ghost cells left out. Point and
+ * cell arrays the pieces share come along, and the first piece's field data. When the ids are
+ * the serial mesh's indices (ParaView's Generate Global Ids on the whole mesh gives that), the
+ * result is the serial mesh.
+ *
+ * Returns "" on success, and otherwise why the pieces cannot be merged (no global ids, cells
+ * other than polygons, or two pieces that disagree on a point).
+ */
+std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkPolyData* merged);
+
+} // namespace bridge
+} // namespace swm
+
+#endif
