@@ -30,12 +30,14 @@ def worker(plugin, mesh_path, out_path):
     pvs.LoadPlugin(plugin, remote=False, ns=vars(pvs))
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 
+    # "Generate Global Ids" is GenerateGlobalIds in ParaView 5.11, and may be renamed later.
+    global_ids = getattr(pvs, "GenerateGlobalIds", None) or getattr(pvs, "GlobalPointAndCellIds")
+
     def spread(source):
         """The source over every rank, as RedistributeDataSet leaves it, with global ids."""
         if ranks == 1:
             return source
-        return pvs.ExtractSurface(
-            Input=pvs.RedistributeDataSet(Input=pvs.GenerateGlobalIds(Input=source)))
+        return pvs.ExtractSurface(Input=pvs.RedistributeDataSet(Input=global_ids(Input=source)))
 
     def points_of(proxy, port=0):
         mesh = servermanager.Fetch(proxy, idx=port)
