@@ -35,6 +35,11 @@ double probe(Index row, Index member)
 void sortAscending(Spectrum& spectrum)
 {
   const Index m = spectrum.size();
+  // Slicing returns its pairs in order already; the copy below costs n m doubles.
+  if (std::is_sorted(spectrum.values.data(), spectrum.values.data() + m))
+  {
+    return;
+  }
   std::vector<Index> order(m);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -93,11 +98,18 @@ SpectrumAccuracy measureSpectrum(
   const SparseMatrix& kirchhoff, const Spectrum& spectrum, bool orthogonality)
 {
   SpectrumAccuracy accuracy;
-  const Eigen::MatrixXd product = kirchhoff * spectrum.vectors;
-  for (Index j = 0; j < spectrum.size(); ++j)
+  // K V a block of columns at a time: the whole product would be another n x m matrix.
+  constexpr Index Block = 64;
+  Eigen::MatrixXd product;
+  for (Index first = 0; first < spectrum.size(); first += Block)
   {
-    accuracy.maximumResidual = std::max(accuracy.maximumResidual,
-      (product.col(j) - spectrum.values[j] * spectrum.vectors.col(j)).norm());
+    const Index width = std::min(Block, spectrum.size() - first);
+    product.noalias() = kirchhoff * spectrum.vectors.middleCols(first, width);
+    for (Index j = 0; j < width; ++j)
+    {
+      accuracy.maximumResidual = std::max(accuracy.maximumResidual,
+        (product.col(j) - spectrum.values[first + j] * spectrum.vectors.col(first + j)).norm());
+    }
   }
   if (!orthogonality)
   {
