@@ -35,7 +35,8 @@ struct Entry
 
 bool before(const Entry& a, const Entry& b)
 {
-  return a.id < b.id || (a.id == b.id && a.piece < b.piece);
+  return a.id < b.id ||
+    (a.id == b.id && (a.piece < b.piece || (a.piece == b.piece && a.local < b.local)));
 }
 
 /// The arrays every piece has, for the points or the cells.
@@ -106,6 +107,9 @@ std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkP
   merged->Initialize();
   merged->GetPointData()->CopyGlobalIdsOn();
   merged->GetCellData()->CopyGlobalIdsOn();
+  // The merged mesh is whole: the pieces' ghost flags do not apply to it.
+  merged->GetPointData()->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
+  merged->GetCellData()->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
   merged->GetPointData()->CopyAllocate(pointFields, static_cast<vtkIdType>(points.size()));
   vtkIdType count = 0;
   for (size_t k = 0; k < points.size(); ++k)
@@ -113,6 +117,13 @@ std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkP
     const Entry& entry = points[k];
     double xyz[3];
     pieces[entry.piece]->GetPoint(entry.local, xyz);
+    if (k > 0 && entry.id == points[k - 1].id && entry.piece == points[k - 1].piece)
+    {
+      // Generate Global Ids gives exactly coincident vertices one id; welding them would change
+      // the mesh, and with it the watermark.
+      return "global point id " + std::to_string(entry.id) +
+        " names two points of one piece (coincident vertices?)";
+    }
     if (k > 0 && entry.id == points[k - 1].id)
     {
       double first[3];

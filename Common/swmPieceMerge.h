@@ -22,7 +22,9 @@ namespace bridge
  * result is the serial mesh.
  *
  * Returns "" on success, and otherwise why the pieces cannot be merged (no global ids, cells
- * other than polygons, or two pieces that disagree on a point).
+ * other than polygons, one global point id on two points of a piece, or two pieces that disagree
+ * on a point). Coincident vertices that an id generator gave one id are welded when their copies
+ * lie in different pieces: that cannot be told from a point shared by two pieces.
  */
 std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkPolyData* merged);
 

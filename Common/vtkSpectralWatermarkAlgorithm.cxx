@@ -16,9 +16,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkVersionMacros.h"
 
+#include <map>
 #include <new>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace
@@ -32,6 +32,40 @@ void emptyOutputs(vtkAlgorithm* algorithm, vtkInformationVector* outputVector)
       output->Initialize();
     }
   }
+}
+
+/**
+ * One input whole, from the pieces the ranks gathered: the one piece that is not empty, or the
+ * pieces put back together by their global ids; nullptr when every piece is empty. `why` gets
+ * what stops a merge.
+ */
+vtkSmartPointer<vtkPolyData> wholeInput(
+  const std::vector<vtkSmartPointer<vtkDataObject>>& pieces, int ranks, std::string& why)
+{
+  std::vector<vtkPolyData*> held;
+  for (const auto& received : pieces)
+  {
+    auto* mesh = vtkPolyData::SafeDownCast(received);
+    if (mesh && (mesh->GetNumberOfPoints() > 0 || mesh->GetNumberOfCells() > 0))
+    {
+      held.push_back(mesh);
+    }
+  }
+  if (held.size() <= 1)
+  {
+    return held.empty() ? nullptr : held[0];
+  }
+  // Watermarking each piece alone would give another watermark for every rank count; the pieces
+  // are put back in the serial order instead, which needs their global ids.
+  auto whole = vtkSmartPointer<vtkPolyData>::New();
+  const std::string problem = swm::bridge::mergePiecesByGlobalIds(held, whole);
+  if (!problem.empty())
+  {
+    why = "an input is spread over " + std::to_string(held.size()) + " of " +
+      std::to_string(ranks) + " MPI ranks, and " + problem;
+    return nullptr;
+  }
+  return whole;
 }
 } // namespace
 
@@ -94,49 +128,44 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(vtkMultiProcessContro
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // Every rank gathers every input onto rank 0, in the same order, so the collective calls
-  // match; the pipeline runs this request on all ranks together.
+  // match; the pipeline runs this request on all ranks together. Nothing below throws past
+  // here, so no rank leaves the others waiting.
   const bool root = controller->GetLocalProcessId() == 0;
-  std::vector<std::pair<vtkInformation*, vtkSmartPointer<vtkDataObject>>> replaced;
-  std::string unmerged; // why an input spread over the ranks cannot be put together
+  // The inputs as the pipeline gave them, by information object (two ports can share one).
+  std::map<vtkInformation*, vtkSmartPointer<vtkDataObject>> originals;
+  std::string unmerged; // why the inputs cannot be put together on rank 0
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
   {
     for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
          ++c)
     {
       vtkInformation* info = inputVector[port]->GetInformationObject(c);
-      vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
+      auto known = originals.find(info);
+      vtkDataObject* piece = known != originals.end()
+        ? known->second.Get()
+        : (originals[info] = info->Get(vtkDataObject::DATA_OBJECT())).Get();
       std::vector<vtkSmartPointer<vtkDataObject>> pieces;
       controller->Gather(piece, pieces, 0);
-      if (!root)
+      if (!root || !unmerged.empty())
       {
         continue;
       }
-      std::vector<vtkPolyData*> held;
-      for (const auto& received : pieces)
+      try
       {
-        auto* mesh = vtkPolyData::SafeDownCast(received);
-        if (mesh && (mesh->GetNumberOfPoints() > 0 || mesh->GetNumberOfCells() > 0))
+        vtkSmartPointer<vtkPolyData> whole =
+          wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged);
+        if (whole && whole != piece)
         {
-          held.push_back(mesh);
+          info->Set(vtkDataObject::DATA_OBJECT(), whole);
         }
       }
-      vtkSmartPointer<vtkPolyData> whole = held.size() == 1 ? held[0] : nullptr;
-      if (held.size() > 1)
+      catch (const std::bad_alloc&)
       {
-        // Watermarking each piece alone would give another watermark for every rank count; the
-        // pieces are put back in the serial order instead, which needs their global ids.
-        whole = vtkSmartPointer<vtkPolyData>::New();
-        const std::string why = swm::bridge::mergePiecesByGlobalIds(held, whole);
-        if (!why.empty() && unmerged.empty())
-        {
-          unmerged = "an input is spread over " + std::to_string(held.size()) + " of " +
-            std::to_string(controller->GetNumberOfProcesses()) + " MPI ranks, and " + why;
-        }
+        unmerged = "there is not enough memory to gather the inputs onto one MPI rank";
       }
-      if (whole && whole != piece)
+      catch (const std::exception& e)
       {
-        replaced.emplace_back(info, piece);
-        info->Set(vtkDataObject::DATA_OBJECT(), whole);
+        unmerged = e.what();
       }
     }
   }
@@ -155,9 +184,12 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(vtkMultiProcessContro
   {
     result = this->ProcessLocally(request, inputVector, outputVector);
   }
-  for (const auto& [info, piece] : replaced)
+  for (const auto& [info, original] : originals)
   {
-    info->Set(vtkDataObject::DATA_OBJECT(), piece);
+    if (info->Get(vtkDataObject::DATA_OBJECT()) != original)
+    {
+      info->Set(vtkDataObject::DATA_OBJECT(), original);
+    }
   }
   // Every rank ends the request as rank 0 did, so that the pipeline stays in step: a rank whose
   // filter failed would skip the next filter's collective calls.

@@ -124,10 +124,21 @@ std::vector<vtkPolyData*> raw(const std::vector<vtkSmartPointer<vtkPolyData>>& p
 TEST(PieceMerge, PiecesWithGlobalIdsGiveTheSerialMeshBack)
 {
   const auto whole = wholeMesh();
+  const vtkIdType last = whole->GetNumberOfCells() - 1;
+  // The first piece also holds ghost copies of two of the second piece's cells; they sort
+  // first, so only the ghost flag keeps the owner's copy (its "Owner" value) in the result.
   const std::vector<vtkSmartPointer<vtkPolyData>> pieces{
-    piece(whole, [&](vtkIdType c) { return 2 * c < whole->GetNumberOfCells(); }),
-    piece(whole, [&](vtkIdType c) { return 2 * c >= whole->GetNumberOfCells(); }, { 0, 3 }),
+    piece(whole, [&](vtkIdType c) { return 2 * c < whole->GetNumberOfCells(); }, { last, 3 }),
+    piece(whole, [&](vtkIdType c) { return 2 * c >= whole->GetNumberOfCells(); }),
   };
+  for (int p = 0; p < 2; ++p)
+  {
+    vtkNew<vtkDoubleArray> owner;
+    owner->SetName("Owner");
+    owner->SetNumberOfTuples(pieces[p]->GetNumberOfCells());
+    owner->Fill(p);
+    pieces[p]->GetCellData()->AddArray(owner);
+  }
   ASSERT_LT(pieces[0]->GetNumberOfPoints(), whole->GetNumberOfPoints());
   vtkNew<vtkPolyData> merged;
   ASSERT_EQ(swm::bridge::mergePiecesByGlobalIds(raw(pieces), merged), "");
@@ -159,7 +170,11 @@ TEST(PieceMerge, PiecesWithGlobalIdsGiveTheSerialMeshBack)
       ASSERT_EQ(gotCell->GetId(i), expectedCell->GetId(i)) << "cell " << c;
     }
     ASSERT_EQ(merged->GetCellData()->GetGlobalIds()->GetTuple1(c), static_cast<double>(c));
+    ASSERT_EQ(merged->GetCellData()->GetArray("Owner")->GetTuple1(c),
+      2 * c < whole->GetNumberOfCells() ? 0.0 : 1.0)
+      << "cell " << c;
   }
+  EXPECT_EQ(merged->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()), nullptr);
 }
 
 TEST(PieceMerge, PiecesThatCannotBeMergedSayWhy)
@@ -186,6 +201,14 @@ TEST(PieceMerge, PiecesThatCannotBeMergedSayWhy)
   EXPECT_NE(swm::bridge::mergePiecesByGlobalIds({ first, bare }, merged)
               .find("no global point and cell ids"),
     std::string::npos);
+
+  // One global id on two points of one piece, as coincident vertices get from an id generator.
+  auto welded = vtkSmartPointer<vtkPolyData>::New();
+  welded->DeepCopy(second);
+  welded->GetPointData()->GetGlobalIds()->SetTuple1(
+    1, welded->GetPointData()->GetGlobalIds()->GetTuple1(0));
+  const std::string twice = swm::bridge::mergePiecesByGlobalIds({ first, welded }, merged);
+  EXPECT_NE(twice.find("names two points of one piece"), std::string::npos) << twice;
 
   // Lines among the cells.
   auto lined = vtkSmartPointer<vtkPolyData>::New();

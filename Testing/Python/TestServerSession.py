@@ -124,8 +124,11 @@ try:
     if ranks > 1:
         # Spread over the ranks without global point ids, the mesh is refused: an error and
         # empty outputs on every rank, and no rank waits for another.
-        spread = RedistributeDataSet(Input=OFFMeshReader(FileName=mesh_path))
-        refused = WatermarkPatches(Input=ExtractSurface(Input=spread), PatchSize=1000)
+        spread = ExtractSurface(Input=RedistributeDataSet(Input=OFFMeshReader(FileName=mesh_path)))
+        spread.UpdatePipeline()
+        check(spread.GetDataInformation().GetNumberOfPoints() > len(expected["published"]),
+              "RedistributeDataSet did not spread the mesh over the ranks")
+        refused = WatermarkPatches(Input=spread, PatchSize=1000)
         refused.UpdatePipeline()
         check(refused.GetDataInformation().GetNumberOfPoints() == 0,
               "a mesh spread over the ranks was not refused")

@@ -34,6 +34,15 @@ class SpectralWatermarkError(RuntimeError):
     """A filter of the pipeline reported an error."""
 
 
+def _local(filter_class):
+    """A filter of this package that works in this process alone. Under `mpiexec pvbatch` only
+    the first rank runs the script, so a filter that gathered over the ranks (their default
+    Controller) would wait for ranks that never call it."""
+    filt = filter_class()
+    filt.SetController(None)
+    return filt
+
+
 def _run(algorithm):
     """Update `algorithm` and everything upstream; VTK's errors become a SpectralWatermarkError
     and its warnings Python warnings, both with VTK's own text, as the command line prints it."""
@@ -134,7 +143,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
     if code is not None and str(code).lower() not in _CODES:
         raise SpectralWatermarkError(
             "unknown code %r: the codes are %s" % (code, ", ".join(sorted(_CODES))))
-    patches = vtkWatermarkPatchFilter()
+    patches = _local(vtkWatermarkPatchFilter)
     patches.SetInputData(_polydata(mesh))
     patches.SetPatchSize(patch_size)
     patches.SetMaximumNumberOfPatches(max_patches)
@@ -142,7 +151,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
     patches.SetPaperChoices(_paper_choices(paper_choices))
     if seeds is not None:
         patches.SetSeedIds(*seeds)
-    filt = vtkSpectralWatermarkEmbed()
+    filt = _local(vtkSpectralWatermarkEmbed)
     filt.SetInputConnection(patches.GetOutputPort())
     filt.SetKey(key)
     filt.SetMessage(message)
@@ -187,7 +196,7 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
     keep = []  # the filters own the intermediate outputs
     alignment_ok = True
     if align:
-        aligner = vtkMeshAlignPowell()
+        aligner = _local(vtkMeshAlignPowell)
         aligner.SetSuspectData(current)
         aligner.SetReferenceData(reference)
         aligner.SetMethod(method_value)
@@ -198,13 +207,13 @@ def extract(reference, suspect, key, expected=None, align=True, resample=True, t
         current = aligner.GetOutput()
         alignment_ok = bool(_field(current, "AlignmentTrusted"))
     if resample and not vtkConnectivityResample.HasSameCells(reference, current):
-        resampler = vtkConnectivityResample()
+        resampler = _local(vtkConnectivityResample)
         resampler.SetReferenceData(reference)
         resampler.SetSuspectData(current)
         _run(resampler)
         keep.append(resampler)
         current = resampler.GetOutput()
-    filt = vtkSpectralWatermarkExtract()
+    filt = _local(vtkSpectralWatermarkExtract)
     filt.SetReferenceData(reference)
     filt.SetSuspectData(current)
     filt.SetKey(key)
@@ -247,7 +256,7 @@ def attack(mesh, kind, **parameters):
     raises ValueError. The attacks, from the attack table the command line also reads:
 
 """
-    filt = vtkMeshAttack()
+    filt = _local(vtkMeshAttack)
     problem = filt.SelectAttack(kind)
     if problem:
         raise ValueError(problem)
@@ -268,7 +277,7 @@ attack.__doc__ += vtkMeshAttack.GetAttackTableHelp()
 def distortion(reference, distorted, msdm2=True, threads=0):
     """MRMS and Hausdorff (relative to the reference's bounding-box diagonal), vertex SNR in dB
     (None unless both meshes have the same cells) and MSDM2 (None unless `msdm2`)."""
-    filt = vtkMeshDistortion()
+    filt = _local(vtkMeshDistortion)
     filt.SetReferenceData(_polydata(reference))
     filt.SetDistortedData(_polydata(distorted))
     filt.SetComputeMSDM2(bool(msdm2))
