@@ -159,9 +159,15 @@ std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkP
       continue;
     }
     pieces[entry.piece]->GetCellPoints(entry.local, cellPoints);
+    const std::vector<vtkIdType>& map = toMerged[entry.piece];
     for (vtkIdType i = 0; i < cellPoints->GetNumberOfIds(); ++i)
     {
-      cellPoints->SetId(i, toMerged[entry.piece][cellPoints->GetId(i)]);
+      const vtkIdType id = cellPoints->GetId(i);
+      if (id < 0 || id >= static_cast<vtkIdType>(map.size()))
+      {
+        return "a piece has a polygon with a point it does not have";
+      }
+      cellPoints->SetId(i, map[id]);
     }
     polygons->InsertNextCell(cellPoints);
     merged->GetCellData()->CopyData(
