@@ -12,6 +12,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkVersionMacros.h"
@@ -118,38 +119,45 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessRequest(
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()) && this->Controller &&
     this->Controller->GetNumberOfProcesses() > 1)
   {
-    return this->ProcessGathered(this->Controller, request, inputVector, outputVector);
+    return this->ProcessGathered(request, inputVector, outputVector);
   }
   return this->ProcessLocally(request, inputVector, outputVector);
 }
 
 //------------------------------------------------------------------------------
-vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(vtkMultiProcessController* controller,
+vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkMultiProcessController* controller = this->Controller;
   // Every rank gathers every input onto rank 0, in the same order, so the collective calls
   // match; the pipeline runs this request on all ranks together. Nothing below throws past
   // here, so no rank leaves the others waiting.
   const bool root = controller->GetLocalProcessId() == 0;
   // The inputs as the pipeline gave them, by information object (two ports can share one).
   std::map<vtkInformation*, vtkSmartPointer<vtkDataObject>> originals;
-  std::string unmerged; // why the inputs cannot be put together on rank 0
+  std::string unmerged;        // why the inputs cannot be put together on rank 0
+  vtkNew<vtkPolyData> nothing; // what rank 0 sends itself
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
   {
     for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
          ++c)
     {
       vtkInformation* info = inputVector[port]->GetInformationObject(c);
-      auto known = originals.find(info);
-      vtkDataObject* piece = known != originals.end()
-        ? known->second.Get()
-        : (originals[info] = info->Get(vtkDataObject::DATA_OBJECT())).Get();
+      if (originals.count(info))
+      {
+        continue; // gathered already for another port; every rank sees the same pipeline
+      }
+      vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
+      originals[info] = piece;
+      // Rank 0 keeps its own piece as it is: Gather would marshal and unmarshal a copy of it,
+      // the whole mesh in the usual case, and the copy would defeat the filters' caches.
       std::vector<vtkSmartPointer<vtkDataObject>> pieces;
-      controller->Gather(piece, pieces, 0);
+      controller->Gather(root ? nothing.Get() : piece, pieces, 0);
       if (!root || !unmerged.empty())
       {
         continue;
       }
+      pieces[0] = piece;
       try
       {
         vtkSmartPointer<vtkPolyData> whole =

@@ -158,8 +158,8 @@ private:
     vtkInformationVector* outputVector);
   /// RequestData() with several MPI ranks: the inputs gathered onto rank 0, which does the work
   /// (see the class description).
-  vtkTypeBool ProcessGathered(vtkMultiProcessController* controller, vtkInformation* request,
-    vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+  vtkTypeBool ProcessGathered(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
 
   std::string Action;
   std::string AbortedWork;
