@@ -87,7 +87,9 @@ std::vector<std::string> filesUnder(
   {
     if (item.is_regular_file() && keep(item.path().string()))
     {
-      found.push_back(fs::relative(item.path(), root).generic_string());
+      // Lexically: fs::relative() resolves links, so a linked file's path would lead out of the
+      // folder, and the outputs mirrored on it out of OUTPUT_DIR.
+      found.push_back(item.path().lexically_relative(root).generic_string());
     }
   }
   std::sort(found.begin(), found.end());

@@ -232,4 +232,25 @@ serial_checks()
 inside = subprocess.run([program, "batch", inputs, os.path.join(inputs, "out"), "--key", "k",
                          "--message", "0x1"], text=True, capture_output=True)
 check(inside.returncode == 1 and "must not lie inside each other" in inside.stderr, inside.stderr)
-print("batch: manifest, files, resumption, kills and refusals are right")
+
+# A linked file is mirrored where the link lies, not where it leads: its outputs stay inside
+# OUTPUT_DIR, and the folder the link leads to gets nothing.
+linked_in = os.path.join(root, "linked", "in")
+linked_out = os.path.join(root, "linked", "out")
+os.makedirs(os.path.join(linked_in, "sub"))
+target_folder = os.path.join(root, "linked", "elsewhere")
+os.makedirs(target_folder)
+shutil.copy(os.path.join(data, "elephant_cgal_2775v.off"), os.path.join(target_folder, "e.off"))
+os.symlink(os.path.join(target_folder, "e.off"), os.path.join(linked_in, "sub", "link.off"))
+before = sorted(os.listdir(os.path.join(root, "linked")))
+linked = subprocess.run([program, "batch", linked_in, linked_out, "--key", "k", "--message",
+                         "0x1"], text=True, capture_output=True, timeout=600)
+check(linked.returncode == 0, linked.stderr)
+with open(os.path.join(linked_out, "manifest.json")) as f:
+    linked_entries = json.load(f)["files"]
+check([(e["input"], e["output"], e["reference"]) for e in linked_entries]
+      == [("sub/link.off", "published/sub/link.off", "references/sub/link.off.vtp")], linked_entries)
+check(os.path.isfile(os.path.join(linked_out, "published", "sub", "link.off")), linked.stdout)
+check(os.listdir(target_folder) == ["e.off"] and sorted(os.listdir(os.path.join(root, "linked")))
+      == sorted(before + ["out"]), "the batch wrote outside OUTPUT_DIR")
+print("batch: manifest, files, resumption, kills, links and refusals are right")
