@@ -151,6 +151,7 @@ Execution execution(vtkSpectralWatermarkAlgorithm* filter, double start, double 
 {
   Execution result;
   result.threads = filter->GetNumberOfThreads();
+  result.distribution = filter->GetWorkDistribution();
   result.progress = [filter, start, end](double fraction)
   { return filter->ReportProgress(start + (end - start) * fraction); };
   return result;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpectralWatermarkAlgorithm.h"
 
+#include "swmControllerDistribution.h"
 #include "swmPieceMerge.h"
 #include "swmVTKBridge.h"
 
@@ -71,10 +72,27 @@ vtkSmartPointer<vtkPolyData> wholeInput(
 } // namespace
 
 //------------------------------------------------------------------------------
+struct vtkSpectralWatermarkAlgorithm::SharedInputs
+{
+  /// On rank 0, what was sent for each input, to tell when it changes; never dereferenced. The
+  /// modification time is global, so a new object at an old address still counts as changed.
+  struct Sent
+  {
+    const vtkDataObject* object = nullptr;
+    vtkMTimeType time = 0;
+  };
+  std::vector<Sent> sent;
+  /// On the other ranks, each input as last received; reused while rank 0's does not change, so
+  /// that caches keyed on the input (the extraction's spectra) hit there too.
+  std::vector<vtkSmartPointer<vtkPolyData>> received;
+};
+
+//------------------------------------------------------------------------------
 vtkSpectralWatermarkAlgorithm::vtkSpectralWatermarkAlgorithm(
   const char* action, const char* abortedWork)
   : Action(action)
   , AbortedWork(abortedWork)
+  , Shared(std::make_unique<SharedInputs>())
 {
   // The stage a progress display names while it runs (the command line's, for one).
   this->SetProgressText(action);
@@ -89,6 +107,12 @@ vtkSpectralWatermarkAlgorithm::~vtkSpectralWatermarkAlgorithm()
 
 //------------------------------------------------------------------------------
 vtkCxxSetObjectMacro(vtkSpectralWatermarkAlgorithm, Controller, vtkMultiProcessController);
+
+//------------------------------------------------------------------------------
+std::shared_ptr<const swm::Distribution> vtkSpectralWatermarkAlgorithm::GetWorkDistribution() const
+{
+  return this->WorkDistribution;
+}
 
 //------------------------------------------------------------------------------
 int vtkSpectralWatermarkAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
@@ -135,8 +159,9 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   const bool root = controller->GetLocalProcessId() == 0;
   // The inputs as the pipeline gave them, by information object (two ports can share one).
   std::map<vtkInformation*, vtkSmartPointer<vtkDataObject>> originals;
-  std::string unmerged;        // why the inputs cannot be put together on rank 0
-  vtkNew<vtkPolyData> nothing; // what rank 0 sends itself
+  std::vector<vtkInformation*> gathered; // the inputs in port order, each once
+  std::string unmerged;                  // why the inputs cannot be put together on rank 0
+  vtkNew<vtkPolyData> nothing;           // what rank 0 sends itself
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
   {
     for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
@@ -149,6 +174,7 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
       }
       vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
       originals[info] = piece;
+      gathered.push_back(info);
       // Rank 0 keeps its own piece as it is: Gather would marshal and unmarshal a copy of it,
       // the whole mesh in the usual case, and the copy would defeat the filters' caches.
       std::vector<vtkSmartPointer<vtkDataObject>> pieces;
@@ -188,6 +214,10 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
     }
     result = 0;
   }
+  else if (this->SharesWorkAcrossRanks)
+  {
+    result = this->ProcessShared(request, inputVector, outputVector, gathered);
+  }
   else if (root)
   {
     result = this->ProcessLocally(request, inputVector, outputVector);
@@ -206,6 +236,50 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   {
     emptyOutputs(this, outputVector);
   }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  const std::vector<vtkInformation*>& inputs)
+{
+  vtkMultiProcessController* controller = this->Controller;
+  const bool root = controller->GetLocalProcessId() == 0;
+  SharedInputs& shared = *this->Shared;
+  shared.sent.resize(inputs.size());
+  shared.received.resize(inputs.size());
+  vtkNew<vtkPolyData> nothing;
+  for (size_t j = 0; j < inputs.size(); ++j)
+  {
+    vtkDataObject* object = inputs[j]->Get(vtkDataObject::DATA_OBJECT());
+    int unchanged = 0;
+    if (root)
+    {
+      object = object ? object : nothing.Get();
+      unchanged = shared.sent[j].object == object && shared.sent[j].time == object->GetMTime();
+    }
+    controller->Broadcast(&unchanged, 1, 0);
+    if (!unchanged && root)
+    {
+      controller->Broadcast(object, 0);
+      shared.sent[j] = { object, object->GetMTime() };
+    }
+    else if (!unchanged)
+    {
+      shared.received[j] = vtkSmartPointer<vtkPolyData>::New();
+      controller->Broadcast(shared.received[j], 0);
+    }
+    if (!root)
+    {
+      inputs[j]->Set(vtkDataObject::DATA_OBJECT(), shared.received[j]);
+    }
+  }
+  // Every rank runs the same filter on the same inputs, so every rank reaches the same
+  // collective calls of swm::distributedFor().
+  this->WorkDistribution = std::make_shared<const swm::bridge::ControllerDistribution>(controller);
+  const vtkTypeBool result = this->ProcessLocally(request, inputVector, outputVector);
+  this->WorkDistribution.reset();
   return result;
 }
 
@@ -232,6 +306,22 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessLocally(
   {
     emptyOutputs(this, outputVector);
     return this->Fail(e.what());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSpectralWatermarkAlgorithm::BroadcastFromRankZero(std::string& text)
+{
+  if (!this->WorkDistribution)
+  {
+    return;
+  }
+  vtkIdType length = static_cast<vtkIdType>(text.size());
+  this->Controller->Broadcast(&length, 1, 0);
+  text.resize(static_cast<size_t>(length));
+  if (length > 0)
+  {
+    this->Controller->Broadcast(&text[0], length, 0);
   }
 }
 

@@ -26,11 +26,15 @@
  *   other observer find it.
  * - **MPI ranks.** Under pvbatch or pvserver with several ranks, each filter gathers its inputs
  *   onto rank 0 and does its work there; the other ranks' outputs are empty, and they end each
- *   request as rank 0 does. An input spread over several ranks (after RedistributeDataSet, for
- *   one) is put back together in the order of its global point and cell ids, so with the ids of
- *   the whole mesh (ParaView's Generate Global Ids before the redistribution) the result is the
- *   serial one, bit for bit. Without global ids such an input is refused with an error, since
- *   watermarking each piece alone would give another watermark for every rank count.
+ *   request as rank 0 does. The filters whose work is one eigen-solve per patch (embedding and
+ *   extraction) share it: rank 0 sends the gathered inputs to every rank (those that changed
+ *   since the last request), every rank runs the filter, and swm::distributedFor() gives each
+ *   rank a share of the patches, by size, and every rank every patch's result. An input spread
+ *   over several ranks (after RedistributeDataSet, for one) is put back together in the order
+ *   of its global point and cell ids, so with the ids of the whole mesh (ParaView's Generate
+ *   Global Ids before the redistribution) the result is the serial one, bit for bit. Without
+ *   global ids such an input is refused with an error, since watermarking each piece alone
+ *   would give another watermark for every rank count.
  *
  * @sa vtkMessageCollector vtkSpectralWatermarkKeyedAlgorithm
  */
@@ -41,13 +45,16 @@
 #include "SpectralWatermarkCommonModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // For the distribution and the kept inputs
 #include <string> // For Fail()
+#include <vector> // For ProcessShared()
 
 class vtkMultiProcessController;
 
 #ifndef __VTK_WRAP__
 namespace swm
 {
+class Distribution;
 struct SurfaceMesh;
 }
 #endif
@@ -88,12 +95,21 @@ public:
   /**
    * The processes the filter works with: by default the global controller when the filter is
    * made (pvbatch's and pvserver's MPI ranks). With several processes, RequestData() is
-   * collective: the inputs are gathered onto process 0, which does the work (see the class
-   * description). nullptr makes every process work alone on its own input.
+   * collective: the inputs are gathered onto process 0, which does the work or shares its
+   * patches with the others (see the class description). nullptr makes every process work
+   * alone on its own input.
    */
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * The MPI ranks this request's per-patch work is spread over (see the class description), for
+   * swm::Execution::distribution; nullptr when this process works alone.
+   */
+  std::shared_ptr<const swm::Distribution> GetWorkDistribution() const;
+#endif
 
   /**
    * Reports `fraction` (0 to 1) of the filter's work done, and returns whether the work should
@@ -139,6 +155,12 @@ protected:
 #endif
 
   /**
+   * Replaces `text` on every rank with rank 0's: for what only rank 0 can read (a file on its
+   * node), while GetWorkDistribution() is set. Collective; nothing happens without it.
+   */
+  void BroadcastFromRankZero(std::string& text);
+
+  /**
    * Ends a request the user aborted: a warning that the work was aborted, every output emptied,
    * and 1.
    */
@@ -148,6 +170,9 @@ protected:
   int NumberOfThreads = 0;
   /// See SetController().
   vtkMultiProcessController* Controller = nullptr;
+  /// Whether the work is shared by every MPI rank rather than done on rank 0 alone: for the
+  /// filters whose work goes through swm::distributedFor() (see the class description).
+  bool SharesWorkAcrossRanks = false;
 
 private:
   vtkSpectralWatermarkAlgorithm(const vtkSpectralWatermarkAlgorithm&) = delete;
@@ -161,8 +186,17 @@ private:
   vtkTypeBool ProcessGathered(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
 
+  /// With SharesWorkAcrossRanks: rank 0's gathered inputs sent to every rank, which then all
+  /// run the request with a work distribution.
+  vtkTypeBool ProcessShared(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, const std::vector<vtkInformation*>& inputs);
+
   std::string Action;
   std::string AbortedWork;
+  struct SharedInputs;
+  /// What ProcessShared() sent or received last, per input, so unchanged inputs are not sent.
+  std::unique_ptr<SharedInputs> Shared;
+  std::shared_ptr<const swm::Distribution> WorkDistribution;
 };
 
 #endif

@@ -102,6 +102,8 @@ vtkSpectralWatermarkEmbed::vtkSpectralWatermarkEmbed()
   : vtkSpectralWatermarkKeyedAlgorithm("embed", "Embedding")
 {
   this->SetNumberOfOutputPorts(2);
+  // The eigen-solves, one per patch, are shared by the MPI ranks (swm::distributedFor()).
+  this->SharesWorkAcrossRanks = true;
 }
 
 //------------------------------------------------------------------------------

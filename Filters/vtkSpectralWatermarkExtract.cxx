@@ -231,6 +231,8 @@ vtkSpectralWatermarkExtract::vtkSpectralWatermarkExtract()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  // The eigen-solves, one per patch, are shared by the MPI ranks (swm::distributedFor()).
+  this->SharesWorkAcrossRanks = true;
 }
 
 //------------------------------------------------------------------------------

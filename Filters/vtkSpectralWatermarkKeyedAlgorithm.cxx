@@ -4,6 +4,10 @@
 
 #include "swm/watermark/KeyFile.h"
 
+#include <exception>
+
+#include "vtkMultiProcessController.h"
+
 //------------------------------------------------------------------------------
 vtkSpectralWatermarkKeyedAlgorithm::vtkSpectralWatermarkKeyedAlgorithm(
   const char* action, const char* abortedWork)
@@ -52,8 +56,33 @@ bool vtkSpectralWatermarkKeyedAlgorithm::ResolveKey(std::string& key)
     key = this->Key;
     return true;
   }
-  // An unreadable file throws swm::Error, which fails the request with its reason.
-  key = swm::readKeyFile(this->KeyFile);
+  if (!this->GetWorkDistribution())
+  {
+    // An unreadable file throws swm::Error, which fails the request with its reason.
+    key = swm::readKeyFile(this->KeyFile);
+    return true;
+  }
+  // The ranks share the work, so they must all go on or all stop: rank 0 reads the file, which
+  // the other ranks' nodes may not have, and sends the key or why there is none.
+  std::string why;
+  if (this->Controller->GetLocalProcessId() == 0)
+  {
+    try
+    {
+      key = swm::readKeyFile(this->KeyFile);
+    }
+    catch (const std::exception& e)
+    {
+      why = e.what();
+    }
+  }
+  this->BroadcastFromRankZero(why);
+  this->BroadcastFromRankZero(key);
+  if (!why.empty())
+  {
+    this->Fail(why);
+    return false;
+  }
   return true;
 }
 

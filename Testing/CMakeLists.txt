@@ -23,6 +23,7 @@ add_executable(swmCoreTests
   Core/TestChipSequence.cxx
   Core/TestDepartures.cxx
   Core/TestDijkstra.cxx
+  Core/TestDistributedFor.cxx
   Core/TestEmbedding.cxx
   Core/TestExtraction.cxx
   Core/TestKeyFile.cxx
@@ -94,6 +95,28 @@ gtest_discover_tests(swmFilterTests
   TEST_PREFIX "filters."
   PROPERTIES LABELS "filters"
   DISCOVERY_TIMEOUT 60)
+
+# The core's work distribution on real MPI ranks, and the filters that share their patches.
+if (TARGET VTK::ParallelMPI AND MPIEXEC_EXECUTABLE)
+  add_executable(swmMPITests Cxx/TestControllerDistribution.cxx)
+  target_link_libraries(swmMPITests
+    PRIVATE
+      SpectralWatermark::Filters
+      SpectralWatermark::Common
+      swm_core
+      VTK::CommonCore
+      VTK::CommonDataModel
+      VTK::FiltersSources
+      VTK::ParallelCore
+      VTK::ParallelMPI
+      GTest::gtest)
+  target_compile_options(swmMPITests PRIVATE ${swm_warning_flags})
+  add_test(NAME mpi.ControllerDistribution
+    COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 "$<TARGET_FILE:swmMPITests>")
+  set_tests_properties(mpi.ControllerDistribution PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" LABELS "mpi"
+    TIMEOUT 300)
+endif ()
 
 add_subdirectory(Python)
 add_subdirectory(CommandLine)

@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstring>
 #include <exception>
 #include <mutex>
+#include <new>
+#include <numeric>
 #include <thread>
 #include <vector>
 
@@ -127,6 +130,180 @@ void parallelFor(Index count, const Execution& execution, const std::function<vo
   if (aborted)
   {
     throw Aborted();
+  }
+}
+
+std::vector<int> assignToProcesses(const std::vector<double>& costs, int processes)
+{
+  if (processes < 1)
+  {
+    throw Error("there must be at least one process");
+  }
+  std::vector<size_t> order(costs.size());
+  std::iota(order.begin(), order.end(), size_t{ 0 });
+  std::stable_sort(
+    order.begin(), order.end(), [&](size_t a, size_t b) { return costs[a] > costs[b]; });
+  std::vector<double> load(static_cast<size_t>(processes), 0.0);
+  std::vector<int> owner(costs.size(), 0);
+  for (const size_t i : order)
+  {
+    const auto least = std::min_element(load.begin(), load.end());
+    owner[i] = static_cast<int>(least - load.begin());
+    *least += costs[i];
+  }
+  return owner;
+}
+
+namespace
+{
+/// What one process's share of a distributedFor() came to; the first byte of its message.
+enum class Outcome : char
+{
+  Done = 0,
+  Aborted = 1,
+  Failed = 2
+};
+
+void append(std::vector<char>& bytes, const void* data, size_t size)
+{
+  const char* begin = static_cast<const char*>(data);
+  bytes.insert(bytes.end(), begin, begin + size);
+}
+
+/// Reads the bytes another process wrote with append(); throws on a message cut short.
+class Reader
+{
+public:
+  explicit Reader(const std::vector<char>& bytes)
+    : Bytes(bytes)
+  {
+  }
+  void read(void* data, size_t size)
+  {
+    if (size > this->Bytes.size() - this->Offset)
+    {
+      throw Error("a process sent fewer results than its share of the work");
+    }
+    std::memcpy(data, this->Bytes.data() + this->Offset, size);
+    this->Offset += size;
+  }
+
+private:
+  const std::vector<char>& Bytes;
+  size_t Offset = 0;
+};
+} // namespace
+
+void distributedFor(const std::vector<double>& costs, const Execution& execution,
+  const std::function<void(Index)>& work, const std::function<std::vector<double>(Index)>& pack,
+  const std::function<void(Index, const std::vector<double>&)>& unpack)
+{
+  const Distribution* distribution = execution.distribution.get();
+  const Index count = static_cast<Index>(costs.size());
+  if (!distribution || distribution->processes() <= 1)
+  {
+    parallelFor(count, execution, work);
+    return;
+  }
+  const int self = distribution->process();
+  const std::vector<int> owner = assignToProcesses(costs, distribution->processes());
+  std::vector<Index> mine;
+  for (Index i = 0; i < count; ++i)
+  {
+    if (owner[i] == self)
+    {
+      mine.push_back(i);
+    }
+  }
+
+  // Run this process's share, and write its results or why there are none.
+  std::vector<char> message(1, static_cast<char>(Outcome::Done));
+  std::exception_ptr failure;
+  try
+  {
+    parallelFor(static_cast<Index>(mine.size()), execution, [&](Index k) { work(mine[k]); });
+    for (const Index i : mine)
+    {
+      const std::vector<double> values = pack(i);
+      const std::uint64_t size = values.size();
+      append(message, &size, sizeof size);
+      append(message, values.data(), values.size() * sizeof(double));
+    }
+  }
+  catch (const Aborted&)
+  {
+    message.assign(1, static_cast<char>(Outcome::Aborted));
+  }
+  catch (...)
+  {
+    failure = std::current_exception();
+    std::string why = "there is not enough memory";
+    try
+    {
+      std::rethrow_exception(failure);
+    }
+    catch (const std::bad_alloc&)
+    {
+    }
+    catch (const std::exception& e)
+    {
+      why = e.what();
+    }
+    catch (...)
+    {
+      why = "an unknown failure";
+    }
+    message.assign(1, static_cast<char>(Outcome::Failed));
+    append(message, why.data(), why.size());
+  }
+
+  const std::vector<std::vector<char>> all = distribution->allGather(message);
+  message.clear();
+  bool aborted = false;
+  for (int process = 0; process < static_cast<int>(all.size()); ++process)
+  {
+    const std::vector<char>& theirs = all[process];
+    const auto outcome = theirs.empty() ? Outcome::Failed : static_cast<Outcome>(theirs[0]);
+    if (outcome == Outcome::Failed)
+    {
+      if (process == self)
+      {
+        std::rethrow_exception(failure);
+      }
+      throw Error(theirs.size() > 1 ? std::string(theirs.begin() + 1, theirs.end())
+                                    : std::string("another process failed"));
+    }
+    aborted = aborted || outcome == Outcome::Aborted;
+  }
+  if (aborted)
+  {
+    throw Aborted();
+  }
+  for (int process = 0; process < static_cast<int>(all.size()); ++process)
+  {
+    if (process == self)
+    {
+      continue;
+    }
+    Reader reader(all[process]);
+    char outcome = 0;
+    reader.read(&outcome, 1);
+    for (Index i = 0; i < count; ++i)
+    {
+      if (owner[i] != process)
+      {
+        continue;
+      }
+      std::uint64_t size = 0;
+      reader.read(&size, sizeof size);
+      if (size > all[process].size() / sizeof(double))
+      {
+        throw Error("a process sent fewer results than its share of the work");
+      }
+      std::vector<double> values(size);
+      reader.read(values.data(), size * sizeof(double));
+      unpack(i, values);
+    }
   }
 }
 

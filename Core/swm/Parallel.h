@@ -5,8 +5,27 @@
 
 #include "swm/Types.h"
 
+#include <memory>
+#include <vector>
+
 namespace swm
 {
+
+/**
+ * The processes that share a loop's indices (MPI ranks, for one), as one of them sees them.
+ * The core knows no MPI; the VTK layer implements this with vtkMultiProcessController.
+ */
+class Distribution
+{
+public:
+  virtual ~Distribution() = default;
+  /// This process: 0 to processes() - 1.
+  virtual int process() const = 0;
+  /// How many processes there are.
+  virtual int processes() const = 0;
+  /// Collective: every process passes its bytes and gets every process's, in process order.
+  virtual std::vector<std::vector<char>> allGather(const std::vector<char>& mine) const = 0;
+};
 
 /// How a long core routine runs.
 struct Execution
@@ -15,6 +34,9 @@ struct Execution
   int threads = 0;
   /// Called from the calling thread as work completes; may ask to stop.
   ProgressFunction progress;
+  /// The processes that distributedFor() spreads its indices over; none for this one alone.
+  /// Results never depend on it.
+  std::shared_ptr<const Distribution> distribution;
 };
 
 /**
@@ -25,6 +47,29 @@ struct Execution
  * the same for any number of threads.
  */
 void parallelFor(Index count, const Execution& execution, const std::function<void(Index)>& work);
+
+/**
+ * The process that runs each of `costs.size()` indices: the costliest first, each onto the
+ * process with the least cost so far (the lower process on a tie, the lower index on equal
+ * costs). Every process computes the same assignment.
+ */
+std::vector<int> assignToProcesses(const std::vector<double>& costs, int processes);
+
+/**
+ * parallelFor() over the processes of execution.distribution as well as over threads. Each
+ * process runs work(i) for the indices assignToProcesses(costs) gives it; then pack(i) turns
+ * each of its results into values, and every other process gets them in unpack(i, values). So
+ * every process ends with every index's result, as if it had run them all, and the outcome is
+ * the same for any number of processes as long as pack() and unpack() carry the results
+ * exactly. Without a distribution, or with one process, it is parallelFor() alone.
+ *
+ * Collective: every process calls it with the same costs. A failure on any process is thrown
+ * on all of them (swm::Error with the first failing process's message, or swm::Aborted when
+ * they only aborted), so that no process is left waiting in a later collective call.
+ */
+void distributedFor(const std::vector<double>& costs, const Execution& execution,
+  const std::function<void(Index)>& work, const std::function<std::vector<double>(Index)>& pack,
+  const std::function<void(Index, const std::vector<double>&)>& unpack);
 
 /// The number of threads parallelFor() uses for `execution`.
 int resolvedThreadCount(const Execution& execution);

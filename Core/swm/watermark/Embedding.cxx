@@ -93,7 +93,16 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
   result.points = points;
   result.patches.resize(patches.size());
   const Index length = layout.bandLength();
-  parallelFor(static_cast<Index>(patches.size()), execution,
+  // Each patch's displacement, kept apart until every patch has one: the patches may be spread
+  // over processes, which send their displacements rather than their moved points.
+  std::vector<Eigen::MatrixXd> displacements(patches.size());
+  std::vector<double> costs;
+  for (const std::vector<Index>& patch : patches)
+  {
+    costs.push_back(static_cast<double>(patch.size()));
+  }
+  distributedFor(
+    costs, execution,
     [&](Index p)
     {
       const std::vector<Index>& patch = patches[p];
@@ -105,7 +114,8 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
         ? seamTaper(graph, patch)
         : std::vector<double>(patch.size(), 1.0);
       const Eigen::Map<const Eigen::VectorXd> w(taper.data(), static_cast<Index>(taper.size()));
-      Eigen::MatrixXd displacement(static_cast<Index>(patch.size()), 3);
+      Eigen::MatrixXd& displacement = displacements[p];
+      displacement.resize(static_cast<Index>(patch.size()), 3);
       for (int axis = 0; axis < 3; ++axis)
       {
         const std::vector<std::int8_t> sequence = chips.chips(p, layout.chipAxis(axis), length);
@@ -117,17 +127,39 @@ EmbeddingResult embedWatermark(const std::vector<Point3>& points, const MeshGrap
         }
         displacement.col(axis) = w.asDiagonal() * (band * coefficients);
       }
-      // Patches are disjoint, so each task writes its own vertices only.
-      for (Index i = 0; i < static_cast<Index>(patch.size()); ++i)
-      {
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          result.points[patch[i]][axis] += displacement(i, axis);
-        }
-      }
       result.patches[p].vertices = static_cast<Index>(patch.size());
       result.patches[p].highestEigenvalue = spectrum.values[spectrum.size() - 1];
+    },
+    [&](Index p)
+    {
+      std::vector<double> values(
+        displacements[p].data(), displacements[p].data() + displacements[p].size());
+      values.push_back(result.patches[p].highestEigenvalue);
+      return values;
+    },
+    [&](Index p, const std::vector<double>& values)
+    {
+      const Index rows = static_cast<Index>(patches[p].size());
+      if (static_cast<Index>(values.size()) != 3 * rows + 1)
+      {
+        throw Error("a process sent a displacement of another size than its patch");
+      }
+      displacements[p] = Eigen::Map<const Eigen::MatrixXd>(values.data(), rows, 3);
+      result.patches[p].vertices = rows;
+      result.patches[p].highestEigenvalue = values.back();
     });
+  // Patches are disjoint, so the order in which they are added does not matter.
+  for (size_t p = 0; p < patches.size(); ++p)
+  {
+    for (Index i = 0; i < static_cast<Index>(patches[p].size()); ++i)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        result.points[patches[p][i]][axis] += displacements[p](i, axis);
+      }
+    }
+    displacements[p] = Eigen::MatrixXd();
+  }
   return result;
 }
 

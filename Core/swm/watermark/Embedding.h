@@ -54,7 +54,8 @@ struct EmbeddingResult
  * coefficients then change by E^T W E delta: delta, slightly attenuated where eigenvectors
  * reach the border, with a small crosstalk between chips. The seam step drops to about half the
  * inside displacement (it is 1.4 times it without the window).
- * Patches run in parallel; the result does not depend on the number of threads.
+ * Patches run in parallel, on threads and on the processes of execution.distribution (see
+ * distributedFor()); the result depends on neither number.
  *
  * Throws swm::Error for a message that does not fit (checkCapacity()) or a disconnected patch.
  */

@@ -92,20 +92,28 @@ SpectralResidual measureSpectralResidual(const std::vector<Point3>& reference,
   SpectralResidual residual;
   residual.coefficients.resize(patchCount);
   residual.coverage.assign(patchCount, 0.0);
-  parallelFor(patchCount, execution,
+  // A patch with no sampled vertex costs nothing, so it weighs nothing when the patches are
+  // spread over processes.
+  std::vector<double> costs(patchCount, 0.0);
+  for (Index p = 0; p < patchCount; ++p)
+  {
+    double hits = 0.0;
+    for (const Index v : patches[p])
+    {
+      hits += sampled.empty() ? 1.0 : sampled[v];
+    }
+    residual.coverage[p] = hits / static_cast<double>(patches[p].size());
+    costs[p] = residual.coverage[p] > 0.0 ? static_cast<double>(patches[p].size()) : 0.0;
+  }
+  distributedFor(
+    costs, execution,
     [&](Index p)
     {
-      const std::vector<Index>& patch = patches[p];
-      double hits = 0.0;
-      for (const Index v : patch)
-      {
-        hits += sampled.empty() ? 1.0 : sampled[v];
-      }
-      residual.coverage[p] = hits / static_cast<double>(patch.size());
       if (residual.coverage[p] <= 0.0)
       {
         return;
       }
+      const std::vector<Index>& patch = patches[p];
       const auto compute = [&] { return patchSpectrum(graph, patch, layout, solver); };
       const std::shared_ptr<const Spectrum> kept = options.spectra
         ? options.spectra->get(p, compute)
@@ -127,6 +135,22 @@ SpectralResidual measureSpectralResidual(const std::vector<Point3>& reference,
       {
         removeShapeResponse(residual.coefficients[p], band.transpose() * shape,
           spectrum.values.segment(layout.bandStart, length));
+      }
+    },
+    [&](Index p)
+    {
+      const Eigen::MatrixXd& c = residual.coefficients[p];
+      return std::vector<double>(c.data(), c.data() + c.size());
+    },
+    [&](Index p, const std::vector<double>& values)
+    {
+      if (!values.empty() && static_cast<Index>(values.size()) != 3 * length)
+      {
+        throw Error("a process sent a spectral residual of another size than the band");
+      }
+      if (!values.empty())
+      {
+        residual.coefficients[p] = Eigen::Map<const Eigen::MatrixXd>(values.data(), length, 3);
       }
     });
   return residual;

@@ -91,7 +91,9 @@ struct ExtractionOptions
   SpectrumCache* spectra = nullptr;
 };
 
-/// Projects suspect - reference onto each patch's band (see extractWatermark()).
+/// Projects suspect - reference onto each patch's band (see extractWatermark()). The patches run
+/// on threads and on the processes of execution.distribution (see distributedFor()); the result
+/// depends on neither number, and options.spectra then keeps this process's patches alone.
 SpectralResidual measureSpectralResidual(const std::vector<Point3>& reference,
   const std::vector<Point3>& suspect, const MeshGraph& graph,
   const std::vector<std::vector<Index>>& patches, const std::vector<double>& sampled,

@@ -1,0 +1,185 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
+// SPDX-License-Identifier: BSD-3-Clause
+// swm::bridge::ControllerDistribution on real MPI ranks (run under mpiexec -n 2): the bytes it
+// exchanges, swm::distributedFor() over it, and the embed and extract filters sharing their
+// patches over the ranks with the serial result.
+#include "swmControllerDistribution.h"
+
+#include "vtkSpectralWatermarkEmbed.h"
+#include "vtkSpectralWatermarkExtract.h"
+#include "vtkWatermarkPatchFilter.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMPIController.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+
+#include <gtest/gtest.h>
+
+#include <mutex>
+#include <set>
+
+namespace
+{
+vtkMultiProcessController* ranks()
+{
+  return vtkMultiProcessController::GetGlobalController();
+}
+
+std::vector<double> coordinates(vtkPolyData* mesh)
+{
+  std::vector<double> values;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    values.insert(values.end(), p, p + 3);
+  }
+  return values;
+}
+
+/// Patches on this process alone, then embedding and extraction with `controller`, from
+/// `mesh` (empty on the ranks that do not hold it).
+struct Pipeline
+{
+  vtkNew<vtkSpectralWatermarkEmbed> embed;
+  vtkNew<vtkSpectralWatermarkExtract> extract;
+
+  Pipeline(vtkPolyData* mesh, vtkMultiProcessController* controller)
+  {
+    this->embed->SetController(controller);
+    this->embed->SetInputData(mesh);
+    this->embed->SetKey("ranks key");
+    this->embed->SetMessage("0xc0ffee");
+    this->embed->SetNumberOfThreads(1);
+    this->embed->Update();
+    this->extract->SetController(controller);
+    this->extract->SetReferenceConnection(this->embed->GetOutputPort(1));
+    this->extract->SetSuspectConnection(this->embed->GetOutputPort(0));
+    this->extract->SetKey("ranks key");
+    this->extract->SetExpectedMessage("0xc0ffee");
+    this->extract->SetNumberOfThreads(1);
+    this->extract->Update();
+  }
+};
+} // namespace
+
+TEST(ControllerDistribution, EveryRankGetsEveryRanksBytesInRankOrder)
+{
+  const swm::bridge::ControllerDistribution distribution(ranks());
+  ASSERT_EQ(distribution.processes(), 2);
+  const int self = distribution.process();
+  // Rank r sends r + 1 bytes of value 'a' + r; rank 1 sends more than rank 0.
+  const std::vector<std::vector<char>> all =
+    distribution.allGather(std::vector<char>(static_cast<size_t>(self + 1), 'a' + self));
+  EXPECT_EQ(all, (std::vector<std::vector<char>>{ { 'a' }, { 'b', 'b' } }));
+  EXPECT_EQ(distribution.allGather({}), (std::vector<std::vector<char>>{ {}, {} }));
+}
+
+TEST(ControllerDistribution, DistributedForRunsEachIndexOnOneRankAndGivesEveryRankEveryResult)
+{
+  swm::Execution execution;
+  execution.threads = 2;
+  execution.distribution = std::make_shared<swm::bridge::ControllerDistribution>(ranks());
+  const std::vector<double> costs{ 5, 3, 8, 1, 1, 9, 2, 4, 7 };
+  std::vector<double> results(costs.size(), -1.0);
+  std::set<swm::Index> ran;
+  std::mutex mutex;
+  swm::distributedFor(
+    costs, execution,
+    [&](swm::Index i)
+    {
+      results[i] = 1.0 / (1.0 + static_cast<double>(i));
+      std::lock_guard<std::mutex> lock(mutex);
+      ran.insert(i);
+    },
+    [&](swm::Index i) { return std::vector<double>{ results[i] }; },
+    [&](swm::Index i, const std::vector<double>& values) { results[i] = values.at(0); });
+  const std::vector<int> owner = swm::assignToProcesses(costs, 2);
+  for (size_t i = 0; i < costs.size(); ++i)
+  {
+    EXPECT_EQ(results[i], 1.0 / (1.0 + static_cast<double>(i))) << "index " << i;
+    EXPECT_EQ(ran.count(static_cast<swm::Index>(i)), owner[i] == ranks()->GetLocalProcessId())
+      << "index " << i;
+  }
+  // A failure on rank 1 alone is thrown on both ranks.
+  const auto failing = [&](swm::Index i)
+  {
+    if (i == 0 && ranks()->GetLocalProcessId() == owner[0])
+    {
+      throw swm::Error("index 0 failed on its rank");
+    }
+  };
+  EXPECT_THROW(
+    {
+      try
+      {
+        swm::distributedFor(
+          costs, execution, failing, [](swm::Index) { return std::vector<double>{}; },
+          [](swm::Index, const std::vector<double>&) {});
+      }
+      catch (const swm::Error& e)
+      {
+        EXPECT_STREQ(e.what(), "index 0 failed on its rank");
+        throw;
+      }
+    },
+    swm::Error);
+}
+
+TEST(ControllerDistribution, EmbedAndExtractShareTheirPatchesAndGiveTheSerialResult)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(80);
+  sphere->SetPhiResolution(60);
+  vtkNew<vtkWatermarkPatchFilter> patches;
+  patches->SetController(nullptr);
+  patches->SetInputConnection(sphere->GetOutputPort());
+  patches->SetPatchSize(600);
+  patches->Update();
+  vtkPolyData* mesh = patches->GetOutput();
+  ASSERT_GT(mesh->GetNumberOfPoints(), 4000);
+  const Pipeline serial(mesh, nullptr);
+  ASSERT_EQ(serial.extract->GetOutput()->GetFieldData()->GetArray("BitErrors")->GetTuple1(0), 0);
+
+  // The mesh on rank 0 alone, as a reader leaves it; both ranks share the patches.
+  vtkNew<vtkPolyData> nothing;
+  const bool root = ranks()->GetLocalProcessId() == 0;
+  const Pipeline shared(root ? mesh : nothing.Get(), ranks());
+  vtkPolyData* published = shared.embed->GetOutput(0);
+  vtkPolyData* reference = shared.embed->GetOutput(1);
+  vtkFieldData* read = shared.extract->GetOutput()->GetFieldData();
+  if (!root)
+  {
+    EXPECT_EQ(published->GetNumberOfPoints(), 0);
+    EXPECT_EQ(read->GetNumberOfArrays(), 0);
+    return;
+  }
+  EXPECT_EQ(coordinates(published), coordinates(serial.embed->GetOutput(0)));
+  EXPECT_EQ(coordinates(reference), coordinates(serial.embed->GetOutput(1)));
+  vtkFieldData* expected = serial.extract->GetOutput()->GetFieldData();
+  for (const char* name : { "BitErrors", "DetectionScore", "Log10FalseAlarmProbability" })
+  {
+    ASSERT_NE(read->GetArray(name), nullptr) << name;
+    EXPECT_EQ(read->GetArray(name)->GetTuple1(0), expected->GetArray(name)->GetTuple1(0)) << name;
+  }
+}
+
+int main(int argc, char** argv)
+{
+  vtkNew<vtkMPIController> controller;
+  controller->Initialize(&argc, &argv);
+  vtkMultiProcessController::SetGlobalController(controller);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int failed = RUN_ALL_TESTS();
+  // Both ranks must report: a failure on either fails the test.
+  int worst = failed;
+  controller->AllReduce(&failed, &worst, 1, vtkCommunicator::MAX_OP);
+  vtkMultiProcessController::SetGlobalController(nullptr);
+  controller->Finalize();
+  return worst;
+}
