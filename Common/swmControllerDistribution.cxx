@@ -4,6 +4,9 @@
 
 #include "vtkMultiProcessController.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace swm
 {
 namespace bridge
@@ -30,27 +33,47 @@ std::vector<std::vector<char>> ControllerDistribution::allGather(
   const int count = this->processes();
   const vtkIdType length = static_cast<vtkIdType>(mine.size());
   std::vector<vtkIdType> lengths(static_cast<size_t>(count), 0);
-  std::vector<vtkIdType> offsets(static_cast<size_t>(count), 0);
   if (!this->Controller->AllGather(&length, lengths.data(), 1))
   {
     throw Error("the MPI ranks could not exchange their results");
   }
-  vtkIdType total = 0;
-  for (int p = 0; p < count; ++p)
-  {
-    offsets[p] = total;
-    total += lengths[p];
-  }
-  std::vector<char> all(static_cast<size_t>(total));
-  if (!this->Controller->AllGatherV(
-        mine.data(), all.data(), length, lengths.data(), offsets.data()))
-  {
-    throw Error("the MPI ranks could not exchange their results");
-  }
   std::vector<std::vector<char>> result(static_cast<size_t>(count));
+  vtkIdType longest = 0;
   for (int p = 0; p < count; ++p)
   {
-    result[p].assign(all.begin() + offsets[p], all.begin() + offsets[p] + lengths[p]);
+    result[p].resize(static_cast<size_t>(lengths[p]));
+    longest = std::max(longest, lengths[p]);
+  }
+  // MPI counts bytes in an int: the bytes go in rounds of which every rank's share is at most
+  // INT_MAX / (2 x ranks), so that no round's total reaches INT_MAX.
+  const vtkIdType round = std::max<vtkIdType>(1, std::numeric_limits<int>::max() / (2 * count));
+  std::vector<vtkIdType> sizes(static_cast<size_t>(count));
+  std::vector<vtkIdType> offsets(static_cast<size_t>(count));
+  std::vector<char> received;
+  for (vtkIdType start = 0; start < longest; start += round)
+  {
+    vtkIdType total = 0;
+    for (int p = 0; p < count; ++p)
+    {
+      sizes[p] = std::clamp<vtkIdType>(lengths[p] - start, 0, round);
+      offsets[p] = total;
+      total += sizes[p];
+    }
+    received.resize(static_cast<size_t>(total));
+    const vtkIdType sending = sizes[this->process()];
+    if (!this->Controller->AllGatherV(mine.data() + (sending > 0 ? start : 0), received.data(),
+          sending, sizes.data(), offsets.data()))
+    {
+      throw Error("the MPI ranks could not exchange their results");
+    }
+    for (int p = 0; p < count; ++p)
+    {
+      if (sizes[p] > 0)
+      {
+        std::copy(received.begin() + offsets[p], received.begin() + offsets[p] + sizes[p],
+          result[p].begin() + start);
+      }
+    }
   }
   return result;
 }

@@ -6,6 +6,7 @@
 #include "swmPieceMerge.h"
 #include "swmVTKBridge.h"
 
+#include "swm/Parallel.h"
 #include "swm/Types.h"
 
 #include "vtkDataObject.h"
@@ -250,6 +251,9 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request
   shared.sent.resize(inputs.size());
   shared.received.resize(inputs.size());
   vtkNew<vtkPolyData> nothing;
+  // Every rank takes part in every broadcast below, whatever happens to it, and says at the end
+  // whether it has its inputs.
+  bool received = true;
   for (size_t j = 0; j < inputs.size(); ++j)
   {
     vtkDataObject* object = inputs[j]->Get(vtkDataObject::DATA_OBJECT());
@@ -260,15 +264,24 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request
       unchanged = shared.sent[j].object == object && shared.sent[j].time == object->GetMTime();
     }
     controller->Broadcast(&unchanged, 1, 0);
-    if (!unchanged && root)
+    if (unchanged && !root)
     {
-      controller->Broadcast(object, 0);
-      shared.sent[j] = { object, object->GetMTime() };
+      received = received && shared.received[j] != nullptr;
     }
     else if (!unchanged)
     {
-      shared.received[j] = vtkSmartPointer<vtkPolyData>::New();
-      controller->Broadcast(shared.received[j], 0);
+      auto copy = root ? vtkSmartPointer<vtkPolyData>() : vtkSmartPointer<vtkPolyData>::New();
+      try
+      {
+        received = controller->Broadcast(root ? object : copy.Get(), 0) && received;
+      }
+      catch (const std::exception&)
+      {
+        received = false;
+      }
+      shared.sent[j] =
+        root ? SharedInputs::Sent{ object, object->GetMTime() } : SharedInputs::Sent{};
+      shared.received[j] = copy;
     }
     if (!root)
     {
@@ -276,9 +289,38 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request
     }
   }
   // Every rank runs the same filter on the same inputs, so every rank reaches the same
-  // collective calls of swm::distributedFor().
+  // collective calls; one that fails before them ends the run (swm::finishCollectiveRun()), and
+  // the others, meeting its end there, fail too rather than wait for it.
   this->WorkDistribution = std::make_shared<const swm::bridge::ControllerDistribution>(controller);
-  const vtkTypeBool result = this->ProcessLocally(request, inputVector, outputVector);
+  vtkTypeBool result = 0;
+  try
+  {
+    swm::Execution everyRank;
+    everyRank.distribution = this->WorkDistribution;
+    if (swm::onEveryProcess(everyRank, received))
+    {
+      result = this->ProcessLocally(request, inputVector, outputVector);
+    }
+    else
+    {
+      emptyOutputs(this, outputVector);
+      this->Fail(received ? "another MPI rank could not receive the inputs"
+                          : "this MPI rank could not receive the inputs from rank 0");
+    }
+  }
+  catch (...)
+  {
+    emptyOutputs(this, outputVector);
+    this->Fail("the MPI ranks could not agree on the inputs");
+  }
+  try
+  {
+    swm::finishCollectiveRun(*this->WorkDistribution);
+  }
+  catch (...)
+  {
+    result = 0;
+  }
   this->WorkDistribution.reset();
   return result;
 }
@@ -312,17 +354,9 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessLocally(
 //------------------------------------------------------------------------------
 void vtkSpectralWatermarkAlgorithm::BroadcastFromRankZero(std::string& text)
 {
-  if (!this->WorkDistribution)
-  {
-    return;
-  }
-  vtkIdType length = static_cast<vtkIdType>(text.size());
-  this->Controller->Broadcast(&length, 1, 0);
-  text.resize(static_cast<size_t>(length));
-  if (length > 0)
-  {
-    this->Controller->Broadcast(&text[0], length, 0);
-  }
+  swm::Execution everyRank;
+  everyRank.distribution = this->WorkDistribution;
+  text = swm::fromProcessZero(everyRank, text);
 }
 
 //------------------------------------------------------------------------------
@@ -375,4 +409,5 @@ void vtkSpectralWatermarkAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Controller: " << static_cast<void*>(this->Controller) << "\n";
+  os << indent << "SharesWorkAcrossRanks: " << this->SharesWorkAcrossRanks << "\n";
 }

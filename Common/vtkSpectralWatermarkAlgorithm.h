@@ -156,7 +156,8 @@ protected:
 
   /**
    * Replaces `text` on every rank with rank 0's: for what only rank 0 can read (a file on its
-   * node), while GetWorkDistribution() is set. Collective; nothing happens without it.
+   * node), while GetWorkDistribution() is set. Collective (swm::fromProcessZero(), which throws
+   * when another rank has failed); nothing happens without it.
    */
   void BroadcastFromRankZero(std::string& text);
 

@@ -187,12 +187,14 @@ struct vtkSpectralWatermarkExtract::Cache
   const swm::SpectralResidual& residualOf(vtkPolyData* referenceMesh, vtkPolyData* suspectMesh,
     const Inputs& inputs, bool removeShape, const swm::Execution& execution)
   {
-    const bool reuse = this->reference == referenceMesh && this->suspect == suspectMesh &&
+    const bool unchanged = this->reference == referenceMesh && this->suspect == suspectMesh &&
       this->referenceTime == referenceMesh->GetMTime() &&
       this->suspectTime == suspectMesh->GetMTime() &&
       this->residual.coverage.size() == inputs.patches.size() &&
       this->removeShapeResponse == removeShape;
-    if (reuse)
+    // With MPI ranks sharing the patches, either all measure again or none does: a rank whose
+    // last request failed has no residual to reuse.
+    if (swm::onEveryProcess(execution, unchanged))
     {
       return this->residual;
     }

@@ -156,18 +156,23 @@ std::vector<int> assignToProcesses(const std::vector<double>& costs, int process
 
 namespace
 {
-/// What one process's share of a distributedFor() came to; the first byte of its message.
+/// What a process's message in a collective call says; its first byte.
 enum class Outcome : char
 {
   Done = 0,
   Aborted = 1,
-  Failed = 2
+  Failed = 2,
+  /// The process has left the collective run (finishCollectiveRun()).
+  Ended = 3
 };
 
 void append(std::vector<char>& bytes, const void* data, size_t size)
 {
-  const char* begin = static_cast<const char*>(data);
-  bytes.insert(bytes.end(), begin, begin + size);
+  if (size > 0)
+  {
+    const char* begin = static_cast<const char*>(data);
+    bytes.insert(bytes.end(), begin, begin + size);
+  }
 }
 
 /// Reads the bytes another process wrote with append(); throws on a message cut short.
@@ -184,7 +189,10 @@ public:
     {
       throw Error("a process sent fewer results than its share of the work");
     }
-    std::memcpy(data, this->Bytes.data() + this->Offset, size);
+    if (size > 0)
+    {
+      std::memcpy(data, this->Bytes.data() + this->Offset, size);
+    }
     this->Offset += size;
   }
 
@@ -192,7 +200,105 @@ private:
   const std::vector<char>& Bytes;
   size_t Offset = 0;
 };
+
+Outcome outcomeOf(const std::vector<char>& message)
+{
+  return message.empty() ? Outcome::Failed : static_cast<Outcome>(message[0]);
+}
+
+/// Every process's message; throws, so that this process ends too, when another has ended.
+std::vector<std::vector<char>> exchange(
+  const Distribution& distribution, const std::vector<char>& message)
+{
+  std::vector<std::vector<char>> all = distribution.allGather(message);
+  if (static_cast<int>(all.size()) != distribution.processes())
+  {
+    throw Error("the processes could not exchange their results");
+  }
+  for (const std::vector<char>& theirs : all)
+  {
+    if (outcomeOf(theirs) == Outcome::Ended)
+    {
+      throw Error("another process stopped before this step (it says why)");
+    }
+  }
+  return all;
+}
+
+std::string describe(const std::exception_ptr& failure)
+{
+  try
+  {
+    std::rethrow_exception(failure);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return "there is not enough memory";
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+  catch (...)
+  {
+    return "an unknown failure";
+  }
+}
 } // namespace
+
+bool onEveryProcess(const Execution& execution, bool mine)
+{
+  const Distribution* distribution = execution.distribution.get();
+  if (!distribution || distribution->processes() <= 1)
+  {
+    return mine;
+  }
+  const std::vector<char> message{ static_cast<char>(Outcome::Done), static_cast<char>(mine) };
+  bool all = true;
+  for (const std::vector<char>& theirs : exchange(*distribution, message))
+  {
+    all = all && theirs.size() == 2 && theirs[1] != 0;
+  }
+  return all;
+}
+
+std::string fromProcessZero(const Execution& execution, const std::string& text)
+{
+  const Distribution* distribution = execution.distribution.get();
+  if (!distribution || distribution->processes() <= 1)
+  {
+    return text;
+  }
+  std::vector<char> message(1, static_cast<char>(Outcome::Done));
+  if (distribution->process() == 0)
+  {
+    append(message, text.data(), text.size());
+  }
+  const std::vector<std::vector<char>> all = exchange(*distribution, message);
+  return std::string(all[0].begin() + 1, all[0].end());
+}
+
+void finishCollectiveRun(const Distribution& distribution)
+{
+  if (distribution.processes() <= 1)
+  {
+    return;
+  }
+  const std::vector<char> ended(1, static_cast<char>(Outcome::Ended));
+  for (;;)
+  {
+    const std::vector<std::vector<char>> all = distribution.allGather(ended);
+    bool everyOne = static_cast<int>(all.size()) == distribution.processes();
+    for (const std::vector<char>& theirs : all)
+    {
+      everyOne = everyOne && outcomeOf(theirs) == Outcome::Ended;
+    }
+    if (everyOne)
+    {
+      return;
+    }
+  }
+}
 
 void distributedFor(const std::vector<double>& costs, const Execution& execution,
   const std::function<void(Index)>& work, const std::function<std::vector<double>(Index)>& pack,
@@ -206,21 +312,22 @@ void distributedFor(const std::vector<double>& costs, const Execution& execution
     return;
   }
   const int self = distribution->process();
-  const std::vector<int> owner = assignToProcesses(costs, distribution->processes());
-  std::vector<Index> mine;
-  for (Index i = 0; i < count; ++i)
-  {
-    if (owner[i] == self)
-    {
-      mine.push_back(i);
-    }
-  }
+  std::vector<int> owner;
 
   // Run this process's share, and write its results or why there are none.
   std::vector<char> message(1, static_cast<char>(Outcome::Done));
   std::exception_ptr failure;
   try
   {
+    owner = assignToProcesses(costs, distribution->processes());
+    std::vector<Index> mine;
+    for (Index i = 0; i < count; ++i)
+    {
+      if (owner[i] == self)
+      {
+        mine.push_back(i);
+      }
+    }
     parallelFor(static_cast<Index>(mine.size()), execution, [&](Index k) { work(mine[k]); });
     for (const Index i : mine)
     {
@@ -237,34 +344,18 @@ void distributedFor(const std::vector<double>& costs, const Execution& execution
   catch (...)
   {
     failure = std::current_exception();
-    std::string why = "there is not enough memory";
-    try
-    {
-      std::rethrow_exception(failure);
-    }
-    catch (const std::bad_alloc&)
-    {
-    }
-    catch (const std::exception& e)
-    {
-      why = e.what();
-    }
-    catch (...)
-    {
-      why = "an unknown failure";
-    }
+    const std::string why = describe(failure);
     message.assign(1, static_cast<char>(Outcome::Failed));
     append(message, why.data(), why.size());
   }
 
-  const std::vector<std::vector<char>> all = distribution->allGather(message);
+  const std::vector<std::vector<char>> all = exchange(*distribution, message);
   message.clear();
   bool aborted = false;
   for (int process = 0; process < static_cast<int>(all.size()); ++process)
   {
     const std::vector<char>& theirs = all[process];
-    const auto outcome = theirs.empty() ? Outcome::Failed : static_cast<Outcome>(theirs[0]);
-    if (outcome == Outcome::Failed)
+    if (outcomeOf(theirs) == Outcome::Failed)
     {
       if (process == self)
       {
@@ -273,12 +364,14 @@ void distributedFor(const std::vector<double>& costs, const Execution& execution
       throw Error(theirs.size() > 1 ? std::string(theirs.begin() + 1, theirs.end())
                                     : std::string("another process failed"));
     }
-    aborted = aborted || outcome == Outcome::Aborted;
+    aborted = aborted || outcomeOf(theirs) == Outcome::Aborted;
   }
   if (aborted)
   {
     throw Aborted();
   }
+  // A failure from here on is this process's alone: the caller's finishCollectiveRun() keeps
+  // the others from waiting for it.
   for (int process = 0; process < static_cast<int>(all.size()); ++process)
   {
     if (process == self)

@@ -63,13 +63,31 @@ std::vector<int> assignToProcesses(const std::vector<double>& costs, int process
  * the same for any number of processes as long as pack() and unpack() carry the results
  * exactly. Without a distribution, or with one process, it is parallelFor() alone.
  *
- * Collective: every process calls it with the same costs. A failure on any process is thrown
- * on all of them (swm::Error with the first failing process's message, or swm::Aborted when
- * they only aborted), so that no process is left waiting in a later collective call.
+ * Collective: every process calls it with the same costs. A failure on any process while
+ * working is thrown on all of them (swm::Error with the first failing process's message, or
+ * swm::Aborted when they only aborted), so that they stay in step. One that meets a process
+ * that has ended (finishCollectiveRun()) throws swm::Error. A failure while taking the others'
+ * results in is this process's alone.
  */
 void distributedFor(const std::vector<double>& costs, const Execution& execution,
   const std::function<void(Index)>& work, const std::function<std::vector<double>(Index)>& pack,
   const std::function<void(Index, const std::vector<double>&)>& unpack);
+
+/// Collective over execution.distribution: whether `mine` is true on every process (`mine`
+/// itself without a distribution). Throws swm::Error where distributedFor() does.
+bool onEveryProcess(const Execution& execution, bool mine);
+
+/// Collective over execution.distribution: process 0's `text`, on every process (`text` itself
+/// without a distribution). Throws swm::Error where distributedFor() does.
+std::string fromProcessZero(const Execution& execution, const std::string& text);
+
+/**
+ * Ends this process's part of a collective run over `distribution` (an MPI filter request): it
+ * sends "ended" until every process has. Every process calls it once the run is over, failed or
+ * not; so a process that fails before a collective call of distributedFor(), onEveryProcess()
+ * or fromProcessZero() leaves no other waiting there: they meet its "ended", throw, and end too.
+ */
+void finishCollectiveRun(const Distribution& distribution);
 
 /// The number of threads parallelFor() uses for `execution`.
 int resolvedThreadCount(const Execution& execution);

@@ -71,8 +71,9 @@ private:
   mutable int Round = 0;
 };
 
-/// Runs body(execution, process) on `processes` simulated processes at once, and returns what
-/// each threw ("" for nothing, "aborted" for swm::Aborted).
+/// Runs body(execution, process) on `processes` simulated processes at once, each ending with
+/// swm::finishCollectiveRun() as a filter's request does, and returns what each threw ("" for
+/// nothing, "aborted" for swm::Aborted).
 std::vector<std::string> onProcesses(
   int processes, const std::function<void(const swm::Execution&, int)>& body)
 {
@@ -99,6 +100,7 @@ std::vector<std::string> onProcesses(
         {
           thrown[process] = e.what();
         }
+        swm::finishCollectiveRun(*execution.distribution);
       });
   }
   for (std::thread& t : running)
@@ -278,4 +280,42 @@ TEST(DistributedFor, EmbeddingAndExtractionOnThreeProcessesGiveTheSerialResultBi
         << "process " << process << ", patch " << p;
     }
   }
+}
+
+TEST(DistributedFor, AProcessThatFailsBeforeTheLoopLeavesNoOtherWaiting)
+{
+  const std::vector<double> costs(6, 1.0);
+  const auto thrown = onProcesses(3,
+    [&](const swm::Execution& execution, int process)
+    {
+      if (process == 1)
+      {
+        throw swm::Error("process 1 cannot read its input");
+      }
+      EXPECT_TRUE(swm::onEveryProcess(execution, true)); // never reached by process 1
+      swm::distributedFor(
+        costs, execution, [](Index) {}, [](Index) { return std::vector<double>{}; },
+        [](Index, const std::vector<double>&) {});
+    });
+  const std::string ended = "another process stopped before this step (it says why)";
+  EXPECT_EQ(thrown, (std::vector<std::string>{ ended, "process 1 cannot read its input", ended }));
+}
+
+TEST(DistributedFor, TheProcessesAgreeAndTakeProcessZerosText)
+{
+  std::vector<std::string> texts(3);
+  std::vector<int> agreed(3, -1);
+  const auto thrown = onProcesses(3,
+    [&](const swm::Execution& execution, int process)
+    {
+      texts[process] = swm::fromProcessZero(execution, "text of " + std::to_string(process));
+      const bool both = swm::onEveryProcess(execution, true);
+      agreed[process] = both && !swm::onEveryProcess(execution, process != 2);
+    });
+  EXPECT_EQ(thrown, std::vector<std::string>(3, ""));
+  EXPECT_EQ(texts, std::vector<std::string>(3, "text of 0"));
+  EXPECT_EQ(agreed, std::vector<int>(3, 1));
+  // Without a distribution, each process has its own.
+  EXPECT_EQ(swm::fromProcessZero({}, "alone"), "alone");
+  EXPECT_FALSE(swm::onEveryProcess({}, false));
 }

@@ -10,6 +10,7 @@
 #include "vtkWatermarkPatchFilter.h"
 
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
@@ -20,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <mutex>
 #include <set>
 
@@ -106,7 +109,7 @@ TEST(ControllerDistribution, DistributedForRunsEachIndexOnOneRankAndGivesEveryRa
     EXPECT_EQ(ran.count(static_cast<swm::Index>(i)), owner[i] == ranks()->GetLocalProcessId())
       << "index " << i;
   }
-  // A failure on rank 1 alone is thrown on both ranks.
+  // A failure on the rank of index 0 alone is thrown on both ranks.
   const auto failing = [&](swm::Index i)
   {
     if (i == 0 && ranks()->GetLocalProcessId() == owner[0])
@@ -166,6 +169,55 @@ TEST(ControllerDistribution, EmbedAndExtractShareTheirPatchesAndGiveTheSerialRes
   {
     ASSERT_NE(read->GetArray(name), nullptr) << name;
     EXPECT_EQ(read->GetArray(name)->GetTuple1(0), expected->GetArray(name)->GetTuple1(0)) << name;
+  }
+}
+
+TEST(ControllerDistribution, RankZerosKeyFileServesEveryRankAndAFailureOnOneRankEndsAll)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(40);
+  sphere->SetPhiResolution(30);
+  vtkNew<vtkWatermarkPatchFilter> patches;
+  patches->SetController(nullptr);
+  patches->SetInputConnection(sphere->GetOutputPort());
+  patches->SetPatchSize(300);
+  patches->Update();
+  const bool root = ranks()->GetLocalProcessId() == 0;
+  const std::string keyFile = ::testing::TempDir() + "swm-ranks-key-" +
+    std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".txt";
+  if (root)
+  {
+    std::ofstream(keyFile) << "ranks key\n";
+  }
+  ranks()->Barrier();
+  vtkNew<vtkPolyData> nothing;
+  const auto embedded = [&](const char* file, const char* message)
+  {
+    auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
+    embed->SetController(ranks());
+    embed->SetInputData(root ? patches->GetOutput() : nothing.Get());
+    embed->SetKeyFile(file);
+    embed->SetMessage(message);
+    const int ok = embed->GetExecutive()->Update();
+    return std::make_pair(ok, coordinates(embed->GetOutput(0)));
+  };
+  // The other ranks' KeyFile names a file that is not there: rank 0 reads its own and sends it.
+  const auto shared = embedded(root ? keyFile.c_str() : "/no/such/key/file", "0xc0ffee");
+  const Pipeline alone(patches->GetOutput(), nullptr);
+  EXPECT_EQ(shared.first, 1);
+  if (root)
+  {
+    EXPECT_EQ(shared.second, coordinates(alone.embed->GetOutput(0)));
+  }
+  // A message only rank 1 cannot read fails it before the shared patches; rank 0 must not wait
+  // for it there, and fails too.
+  const auto failed = embedded(keyFile.c_str(), root ? "0xc0ffee" : "not a message");
+  EXPECT_EQ(failed.first, 0);
+  EXPECT_TRUE(failed.second.empty());
+  ranks()->Barrier();
+  if (root)
+  {
+    std::remove(keyFile.c_str());
   }
 }
 
