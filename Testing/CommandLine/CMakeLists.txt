@@ -40,3 +40,16 @@ if (TARGET VTK::ParallelMPI AND MPIEXEC_EXECUTABLE)
       "$<TARGET_FILE:spectral-watermark>" "${SWM_DATA_DIR}" "${MPIEXEC_EXECUTABLE}")
   set_tests_properties(mpi.batch PROPERTIES LABELS "mpi" TIMEOUT 900)
 endif ()
+
+# The committed cluster report is what its raw runs give: the model refitted from
+# Documentation/cluster-raw.json must write Documentation/cluster.md byte for byte.
+add_test(NAME bench.cluster-report
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Benchmarks/Cluster/cluster_benchmark.py"
+    --from-raw "${PROJECT_SOURCE_DIR}/Documentation/cluster-raw.json"
+    --out "${CMAKE_CURRENT_BINARY_DIR}/cluster.md")
+add_test(NAME bench.cluster-report-matches
+  COMMAND "${CMAKE_COMMAND}" -E compare_files
+    "${CMAKE_CURRENT_BINARY_DIR}/cluster.md" "${PROJECT_SOURCE_DIR}/Documentation/cluster.md")
+set_tests_properties(bench.cluster-report PROPERTIES LABELS "bench" FIXTURES_SETUP swm_cluster_report)
+set_tests_properties(bench.cluster-report-matches PROPERTIES
+  LABELS "bench" FIXTURES_REQUIRED swm_cluster_report)

@@ -77,6 +77,14 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
         "${SWM_PVBATCH}" "${MPIEXEC_EXECUTABLE}" "$<TARGET_FILE:SpectralWatermark>"
         "${SWM_DATA_DIR}/bunny_libigl_3485v.off")
     set_tests_properties(mpi.pvbatch-redistributed PROPERTIES LABELS "mpi;paraview" TIMEOUT 900)
+    # The README's pvbatch example on one rank and on two: the same files, read back.
+    add_test(NAME mpi.example-pvbatch
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPvbatchExample.py"
+        "${SWM_PVBATCH}" "${MPIEXEC_EXECUTABLE}" "$<TARGET_FILE:SpectralWatermark>"
+        "$<TARGET_FILE:spectral-watermark>" "${PROJECT_SOURCE_DIR}/examples/pvbatch_embed.py"
+        "${SWM_DATA_DIR}/bunny_libigl_3485v.off")
+    set_tests_properties(mpi.example-pvbatch PROPERTIES
+      LABELS "mpi;paraview;examples" TIMEOUT 600)
   endif ()
   add_test(NAME paraview.proxy-names
     COMMAND "${SWM_PVPYTHON}" --force-offscreen-rendering
