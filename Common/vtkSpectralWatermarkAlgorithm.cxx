@@ -281,7 +281,7 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request
       }
       shared.sent[j] =
         root ? SharedInputs::Sent{ object, object->GetMTime() } : SharedInputs::Sent{};
-      shared.received[j] = copy;
+      shared.received[j] = received ? copy : nullptr;
     }
     if (!root)
     {
@@ -303,6 +303,8 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request
     }
     else
     {
+      // Everything is sent again next time, so that no rank keeps a copy it did not receive.
+      shared.sent.assign(shared.sent.size(), SharedInputs::Sent{});
       emptyOutputs(this, outputVector);
       this->Fail(received ? "another MPI rank could not receive the inputs"
                           : "this MPI rank could not receive the inputs from rank 0");
@@ -310,6 +312,7 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessShared(vtkInformation* request
   }
   catch (...)
   {
+    shared.sent.assign(shared.sent.size(), SharedInputs::Sent{});
     emptyOutputs(this, outputVector);
     this->Fail("the MPI ranks could not agree on the inputs");
   }
