@@ -292,7 +292,7 @@ TEST(DistributedFor, AProcessThatFailsBeforeTheLoopLeavesNoOtherWaiting)
       {
         throw swm::Error("process 1 cannot read its input");
       }
-      EXPECT_TRUE(swm::onEveryProcess(execution, true)); // never reached by process 1
+      // Processes 0 and 2 meet process 1's end in the loop's exchange, and throw there.
       swm::distributedFor(
         costs, execution, [](Index) {}, [](Index) { return std::vector<double>{}; },
         [](Index, const std::vector<double>&) {});
