@@ -13,9 +13,11 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <string>
 
 namespace swm
 {
@@ -57,7 +59,117 @@ void sharedFields(const std::vector<vtkPolyData*>& pieces, Attributes attributes
   }
 }
 
+/**
+ * The positions in `merged` of the ids that `piece` has, for the points or the cells; false
+ * when one is missing. mergePiecesByGlobalIds() leaves merged's ids sorted, each once.
+ */
+bool positionsOf(vtkDataArray* pieceIds, vtkDataArray* mergedIds, vtkIdList* positions)
+{
+  std::vector<vtkIdType> sorted(static_cast<size_t>(mergedIds->GetNumberOfTuples()));
+  for (vtkIdType k = 0; k < mergedIds->GetNumberOfTuples(); ++k)
+  {
+    sorted[static_cast<size_t>(k)] = static_cast<vtkIdType>(mergedIds->GetTuple1(k));
+  }
+  if (!std::is_sorted(sorted.begin(), sorted.end()))
+  {
+    return false;
+  }
+  positions->SetNumberOfIds(pieceIds->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < pieceIds->GetNumberOfTuples(); ++i)
+  {
+    const auto id = static_cast<vtkIdType>(pieceIds->GetTuple1(i));
+    const auto found = std::lower_bound(sorted.begin(), sorted.end(), id);
+    if (found == sorted.end() || *found != id)
+    {
+      return false;
+    }
+    positions->SetId(i, static_cast<vtkIdType>(found - sorted.begin()));
+  }
+  return true;
+}
+
+/**
+ * `from`'s arrays at `positions`, active attributes kept, with the piece's own global ids and
+ * ghost flags in place of the output's. Every array is copied whatever `from`'s copy flags say:
+ * they are the producing filter's, for its own output.
+ */
+void copyForPiece(vtkDataSetAttributes* from, vtkIdList* positions, vtkDataSetAttributes* piece,
+  vtkDataSetAttributes* to)
+{
+  for (int k = 0; k < from->GetNumberOfArrays(); ++k)
+  {
+    vtkAbstractArray* source = from->GetAbstractArray(k);
+    const int attribute = from->IsArrayAnAttribute(k);
+    if (attribute == vtkDataSetAttributes::GLOBALIDS ||
+      (source->GetName() &&
+        std::string(source->GetName()) == vtkDataSetAttributes::GhostArrayName()))
+    {
+      continue;
+    }
+    auto copy = vtk::TakeSmartPointer(source->NewInstance());
+    copy->SetName(source->GetName());
+    copy->SetNumberOfComponents(source->GetNumberOfComponents());
+    copy->CopyComponentNames(source);
+    if (source->HasInformation())
+    {
+      copy->CopyInformation(source->GetInformation(), 1);
+    }
+    copy->SetNumberOfTuples(positions->GetNumberOfIds());
+    source->GetTuples(positions, copy);
+    const int index = to->AddArray(copy);
+    if (attribute >= 0)
+    {
+      to->SetActiveAttribute(index, attribute);
+    }
+  }
+  to->SetGlobalIds(piece->GetGlobalIds());
+  if (vtkAbstractArray* ghosts = piece->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()))
+  {
+    to->AddArray(ghosts);
+  }
+}
+
 } // namespace
+
+std::string outputForPiece(
+  vtkPolyData* piece, vtkPolyData* merged, vtkPolyData* output, vtkPolyData* share)
+{
+  share->Initialize();
+  if (output->GetNumberOfPoints() != merged->GetNumberOfPoints() ||
+    output->GetNumberOfPolys() != merged->GetNumberOfPolys() ||
+    output->GetNumberOfCells() != output->GetNumberOfPolys())
+  {
+    return "the output does not keep the input's points and polygons";
+  }
+  vtkDataArray* mergedPointIds = merged->GetPointData()->GetGlobalIds();
+  vtkDataArray* mergedCellIds = merged->GetCellData()->GetGlobalIds();
+  vtkDataArray* pointIds = piece->GetPointData()->GetGlobalIds();
+  vtkDataArray* cellIds = piece->GetCellData()->GetGlobalIds();
+  vtkNew<vtkIdList> pointPositions;
+  vtkNew<vtkIdList> cellPositions;
+  if (!mergedPointIds || !mergedCellIds || !pointIds || !cellIds ||
+    !positionsOf(pointIds, mergedPointIds, pointPositions) ||
+    !positionsOf(cellIds, mergedCellIds, cellPositions))
+  {
+    return "a piece has a global id that the merged input lacks";
+  }
+  if (piece->GetNumberOfPoints() > 0)
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataType(output->GetPoints()->GetDataType());
+    points->SetNumberOfPoints(piece->GetNumberOfPoints());
+    output->GetPoints()->GetData()->GetTuples(pointPositions, points->GetData());
+    share->SetPoints(points);
+  }
+  vtkNew<vtkCellArray> polygons;
+  polygons->DeepCopy(piece->GetPolys());
+  share->SetPolys(polygons);
+  copyForPiece(
+    output->GetPointData(), pointPositions, piece->GetPointData(), share->GetPointData());
+  copyForPiece(output->GetCellData(), cellPositions, piece->GetCellData(), share->GetCellData());
+  share->GetFieldData()->ShallowCopy(output->GetFieldData());
+  return "";
+}
 
 std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkPolyData* merged)
 {

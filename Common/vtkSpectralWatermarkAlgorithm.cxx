@@ -9,6 +9,7 @@
 #include "swm/Parallel.h"
 #include "swm/Types.h"
 
+#include "vtkCommunicator.h"
 #include "vtkDataObject.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
@@ -19,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkVersionMacros.h"
 
+#include <algorithm>
 #include <map>
 #include <new>
 #include <string>
@@ -42,9 +44,10 @@ void emptyOutputs(vtkAlgorithm* algorithm, vtkInformationVector* outputVector)
  * pieces put back together by their global ids; nullptr when every piece is empty. `why` gets
  * what stops a merge.
  */
-vtkSmartPointer<vtkPolyData> wholeInput(
-  const std::vector<vtkSmartPointer<vtkDataObject>>& pieces, int ranks, std::string& why)
+vtkSmartPointer<vtkPolyData> wholeInput(const std::vector<vtkSmartPointer<vtkDataObject>>& pieces,
+  int ranks, std::string& why, bool& merged)
 {
+  merged = false;
   std::vector<vtkPolyData*> held;
   for (const auto& received : pieces)
   {
@@ -68,9 +71,45 @@ vtkSmartPointer<vtkPolyData> wholeInput(
       std::to_string(ranks) + " MPI ranks, and " + problem;
     return nullptr;
   }
+  merged = true;
   return whole;
 }
+
+/// Each rank's share of `output`, made from the pieces `whole` was merged from; empty, with
+/// `why`, when the output does not keep the whole input's points.
+std::vector<vtkSmartPointer<vtkPolyData>> sharesOf(
+  const std::vector<vtkSmartPointer<vtkDataObject>>& pieces, vtkPolyData* whole,
+  vtkPolyData* output, std::string& why)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> shares;
+  for (const auto& received : pieces)
+  {
+    auto share = vtkSmartPointer<vtkPolyData>::New();
+    auto* piece = vtkPolyData::SafeDownCast(received);
+    if (piece && (piece->GetNumberOfPoints() > 0 || piece->GetNumberOfCells() > 0))
+    {
+      why = swm::bridge::outputForPiece(piece, whole, output, share);
+      if (!why.empty())
+      {
+        return {};
+      }
+    }
+    shares.push_back(share);
+  }
+  return shares;
+}
+
+/// The tag of the outputs' pieces sent from rank 0.
+constexpr int outputPieceTag = 827461;
 } // namespace
+
+//------------------------------------------------------------------------------
+/// On rank 0, an input that was put back together from the ranks' pieces, with the pieces.
+struct vtkSpectralWatermarkAlgorithm::SpreadInput
+{
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces; // by rank, rank 0's as the pipeline gave it
+  vtkSmartPointer<vtkPolyData> whole;
+};
 
 //------------------------------------------------------------------------------
 struct vtkSpectralWatermarkAlgorithm::SharedInputs
@@ -94,6 +133,7 @@ vtkSpectralWatermarkAlgorithm::vtkSpectralWatermarkAlgorithm(
   : Action(action)
   , AbortedWork(abortedWork)
   , Shared(std::make_unique<SharedInputs>())
+  , Gathered(std::make_unique<GatheredInputs>())
 {
   // The stage a progress display names while it runs (the command line's, for one).
   this->SetProgressText(action);
@@ -150,6 +190,84 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessRequest(
 }
 
 //------------------------------------------------------------------------------
+/// Per gathered input, on every rank: the piece it gave last time; on rank 0, what that gave.
+struct vtkSpectralWatermarkAlgorithm::GatheredInputs
+{
+  struct Last
+  {
+    const vtkDataObject* piece = nullptr; // never dereferenced
+    vtkMTimeType time = 0;
+    bool valid = false;
+    vtkSmartPointer<vtkPolyData> whole; // rank 0: the input the filter was given
+    bool merged = false;                // rank 0: whether `whole` was put together from pieces
+    SpreadInput spread;
+  };
+  std::vector<Last> last;
+};
+
+//------------------------------------------------------------------------------
+void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t index,
+  std::map<vtkInformation*, SpreadInput>& spread, std::string& unmerged)
+{
+  vtkMultiProcessController* controller = this->Controller;
+  const bool root = controller->GetLocalProcessId() == 0;
+  std::vector<GatheredInputs::Last>& lasts = this->Gathered->last;
+  lasts.resize(std::max(lasts.size(), index + 1));
+  GatheredInputs::Last& last = lasts[index];
+  vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
+  // When no rank's piece changed, rank 0 gives the filter the same object as last time, so
+  // that its caches (the extraction's spectra) hit for a spread input too, and nothing is sent.
+  const int same = last.valid && last.piece == piece && piece && last.time == piece->GetMTime();
+  int everySame = 0;
+  controller->AllReduce(&same, &everySame, 1, vtkCommunicator::MIN_OP);
+  if (!everySame)
+  {
+    last = GatheredInputs::Last{};
+    last.piece = piece;
+    last.time = piece ? piece->GetMTime() : 0;
+    last.valid = true;
+    // Rank 0 keeps its own piece as it is: Gather would marshal and unmarshal a copy of it,
+    // the whole mesh in the usual case, and the copy would defeat the filters' caches.
+    vtkNew<vtkPolyData> nothing;
+    std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+    controller->Gather(root ? nothing.Get() : piece, pieces, 0);
+    if (!root || !unmerged.empty())
+    {
+      return;
+    }
+    pieces[0] = piece;
+    try
+    {
+      last.whole = wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged, last.merged);
+      if (last.merged)
+      {
+        last.spread = SpreadInput{ std::move(pieces), last.whole };
+      }
+    }
+    catch (const std::bad_alloc&)
+    {
+      unmerged = "there is not enough memory to gather the inputs onto one MPI rank";
+    }
+    catch (const std::exception& e)
+    {
+      unmerged = e.what();
+    }
+    last.valid = unmerged.empty();
+  }
+  if (root && last.valid)
+  {
+    if (last.whole && last.whole != piece)
+    {
+      info->Set(vtkDataObject::DATA_OBJECT(), last.whole);
+    }
+    if (last.merged)
+    {
+      spread[info] = last.spread;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -160,9 +278,9 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   const bool root = controller->GetLocalProcessId() == 0;
   // The inputs as the pipeline gave them, by information object (two ports can share one).
   std::map<vtkInformation*, vtkSmartPointer<vtkDataObject>> originals;
-  std::vector<vtkInformation*> gathered; // the inputs in port order, each once
-  std::string unmerged;                  // why the inputs cannot be put together on rank 0
-  vtkNew<vtkPolyData> nothing;           // what rank 0 sends itself
+  std::vector<vtkInformation*> gathered;         // the inputs in port order, each once
+  std::string unmerged;                          // why the inputs cannot be put together on rank 0
+  std::map<vtkInformation*, SpreadInput> spread; // rank 0's merged inputs, for ScatterOutputs()
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
   {
     for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
@@ -173,35 +291,9 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
       {
         continue; // gathered already for another port; every rank sees the same pipeline
       }
-      vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
-      originals[info] = piece;
+      originals[info] = info->Get(vtkDataObject::DATA_OBJECT());
       gathered.push_back(info);
-      // Rank 0 keeps its own piece as it is: Gather would marshal and unmarshal a copy of it,
-      // the whole mesh in the usual case, and the copy would defeat the filters' caches.
-      std::vector<vtkSmartPointer<vtkDataObject>> pieces;
-      controller->Gather(root ? nothing.Get() : piece, pieces, 0);
-      if (!root || !unmerged.empty())
-      {
-        continue;
-      }
-      pieces[0] = piece;
-      try
-      {
-        vtkSmartPointer<vtkPolyData> whole =
-          wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged);
-        if (whole && whole != piece)
-        {
-          info->Set(vtkDataObject::DATA_OBJECT(), whole);
-        }
-      }
-      catch (const std::bad_alloc&)
-      {
-        unmerged = "there is not enough memory to gather the inputs onto one MPI rank";
-      }
-      catch (const std::exception& e)
-      {
-        unmerged = e.what();
-      }
+      this->GatherInput(info, gathered.size() - 1, spread, unmerged);
     }
   }
   int failed = unmerged.empty() ? 0 : 1;
@@ -233,11 +325,84 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   // Every rank ends the request as rank 0 did, so that the pipeline stays in step: a rank whose
   // filter failed would skip the next filter's collective calls.
   controller->Broadcast(&result, 1, 0);
-  if (!root)
+  if (result)
+  {
+    this->ScatterOutputs(inputVector, outputVector, spread);
+  }
+  else if (!root)
   {
     emptyOutputs(this, outputVector);
   }
   return result;
+}
+
+//------------------------------------------------------------------------------
+int vtkSpectralWatermarkAlgorithm::GetInputPortKeptByOutput(int)
+{
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSpectralWatermarkAlgorithm::ScatterOutputs(vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, const std::map<vtkInformation*, SpreadInput>& spread)
+{
+  vtkMultiProcessController* controller = this->Controller;
+  const bool root = controller->GetLocalProcessId() == 0;
+  for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+  {
+    vtkDataObject* output = vtkDataObject::GetData(outputVector, port);
+    // Rank 0 makes every rank's share before any is sent, so that a failure leaves the output
+    // whole on rank 0, as without a spread input.
+    std::vector<vtkSmartPointer<vtkPolyData>> shares;
+    std::string why;
+    const int inputPort = this->GetInputPortKeptByOutput(port);
+    if (root && inputPort >= 0 && inputPort < this->GetNumberOfInputPorts() &&
+      inputVector[inputPort] && inputVector[inputPort]->GetNumberOfInformationObjects() > 0)
+    {
+      const auto found = spread.find(inputVector[inputPort]->GetInformationObject(0));
+      auto* mesh = vtkPolyData::SafeDownCast(output);
+      if (found != spread.end() && mesh)
+      {
+        try
+        {
+          shares = sharesOf(found->second.pieces, found->second.whole, mesh, why);
+        }
+        catch (const std::bad_alloc&)
+        {
+          shares.clear();
+          why = "there is not enough memory to split it";
+        }
+      }
+    }
+    int scatter = shares.empty() ? 0 : 1;
+    controller->Broadcast(&scatter, 1, 0);
+    if (!scatter)
+    {
+      if (!root && output)
+      {
+        output->Initialize();
+      }
+      if (!why.empty())
+      {
+        vtkWarningMacro("Output " << port << " stays whole on MPI rank 0, not in the input's "
+                                  << "pieces: " << why << ".");
+      }
+      continue;
+    }
+    if (root)
+    {
+      for (int rank = 1; rank < controller->GetNumberOfProcesses(); ++rank)
+      {
+        controller->Send(shares[static_cast<size_t>(rank)], rank, outputPieceTag);
+      }
+      output->ShallowCopy(shares[0]);
+    }
+    else if (!controller->Receive(output, 0, outputPieceTag))
+    {
+      output->Initialize();
+      vtkErrorMacro("Output " << port << ": this MPI rank did not receive its piece.");
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

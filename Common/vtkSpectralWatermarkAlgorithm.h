@@ -25,16 +25,21 @@
  *   output window, vtkMessageCollector (the command-line program and the Python helpers) and any
  *   other observer find it.
  * - **MPI ranks.** Under pvbatch or pvserver with several ranks, each filter gathers its inputs
- *   onto rank 0 and does its work there; the other ranks' outputs are empty, and they end each
- *   request as rank 0 does. The filters whose work is one eigen-solve per patch (embedding and
- *   extraction) share it: rank 0 sends the gathered inputs to every rank (those that changed
- *   since the last request), every rank runs the filter, and swm::distributedFor() gives each
- *   rank a share of the patches, by size, and every rank every patch's result. An input spread
- *   over several ranks (after RedistributeDataSet, for one) is put back together in the order
- *   of its global point and cell ids, so with the ids of the whole mesh (ParaView's Generate
- *   Global Ids before the redistribution) the result is the serial one, bit for bit. Without
- *   global ids such an input is refused with an error, since watermarking each piece alone
- *   would give another watermark for every rank count.
+ *   onto rank 0 and does its work there, and every rank ends each request as rank 0 does. For
+ *   an input held by one rank, the other ranks' outputs are empty. The filters whose work is one
+ * eigen-solve per patch (embedding and extraction) share it: rank 0 sends the gathered inputs to
+ * every rank (those that changed since the last request), every rank runs the filter, and
+ * swm::distributedFor() gives each rank a share of the patches, by size, and every rank every
+ * patch's result. An input spread over several ranks (after RedistributeDataSet, for one) is put
+ * back together in the order of its global point and cell ids, so with the ids of the whole mesh
+ * (ParaView's Generate Global Ids before the redistribution) the result is the serial one, bit for
+ * bit. Without global ids such an input is refused with an error, since watermarking each piece
+ * alone would give another watermark for every rank count. An output that keeps such an input's
+ *   points and polygons one for one (GetInputPortKeptByOutput()) goes back to the ranks as the
+ *   input came: each rank gets its own piece of it, ghost cells included, so that ParaView's
+ *   filters and rendering downstream stay parallel. Other outputs (a simplified mesh, a table)
+ *   stay whole on rank 0. While no rank's piece changes, rank 0 gives the filter the mesh it put
+ *   together last time, and nothing is sent, so caches keyed on the input hit.
  *
  * @sa vtkMessageCollector vtkSpectralWatermarkKeyedAlgorithm
  */
@@ -45,6 +50,7 @@
 #include "SpectralWatermarkCommonModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <map>    // For ScatterOutputs()
 #include <memory> // For the distribution and the kept inputs
 #include <string> // For Fail()
 #include <vector> // For ProcessShared()
@@ -169,6 +175,13 @@ protected:
 
   /// Threads; see SetNumberOfThreads().
   int NumberOfThreads = 0;
+  /**
+   * The input port whose points and polygons output port `outputPort` keeps one for one (the
+   * points moved, or arrays added), or -1 (the default) for an output that does not. With an
+   * input spread over MPI ranks, such an output goes back to the ranks in the input's pieces
+   * (see the class description). Checked against the output's point and polygon counts.
+   */
+  virtual int GetInputPortKeptByOutput(int outputPort);
   /// See SetController().
   vtkMultiProcessController* Controller = nullptr;
   /// Whether the work is shared by every MPI rank rather than done on rank 0 alone: for the
@@ -187,6 +200,16 @@ private:
   vtkTypeBool ProcessGathered(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
 
+  struct SpreadInput;
+  struct GatheredInputs;
+  /// Gathers one input (the `index`th of the request) onto rank 0 and gives rank 0's filter the
+  /// whole of it; the pieces are not sent again while no rank's piece changed. Collective.
+  void GatherInput(vtkInformation* info, size_t index,
+    std::map<vtkInformation*, SpreadInput>& spread, std::string& unmerged);
+  /// After a gathered request: each output that keeps a spread input's points goes back to the
+  /// ranks in that input's pieces; every other output stays on rank 0 alone. Collective.
+  void ScatterOutputs(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+    const std::map<vtkInformation*, SpreadInput>& spread);
   /// With SharesWorkAcrossRanks: rank 0's gathered inputs sent to every rank, which then all
   /// run the request with a work distribution.
   vtkTypeBool ProcessShared(vtkInformation* request, vtkInformationVector** inputVector,
@@ -197,6 +220,8 @@ private:
   struct SharedInputs;
   /// What ProcessShared() sent or received last, per input, so unchanged inputs are not sent.
   std::unique_ptr<SharedInputs> Shared;
+  /// What GatherInput() gathered last, per input.
+  std::unique_ptr<GatheredInputs> Gathered;
   std::shared_ptr<const swm::Distribution> WorkDistribution;
 };
 

@@ -92,6 +92,12 @@ vtkConnectivityResample::vtkConnectivityResample()
 }
 
 //------------------------------------------------------------------------------
+int vtkConnectivityResample::GetInputPortKeptByOutput(int outputPort)
+{
+  return outputPort == 0 ? 0 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkConnectivityResample::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -76,6 +76,11 @@ protected:
   /**
    * Casts the reference's normal rays onto the suspect (see the class description).
    */
+  /**
+   * The output keeps the reference's points and polygons (input port 0).
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -113,6 +113,12 @@ vtkMeshAlignPowell::vtkMeshAlignPowell()
 }
 
 //------------------------------------------------------------------------------
+int vtkMeshAlignPowell::GetInputPortKeptByOutput(int outputPort)
+{
+  return outputPort == 0 ? 0 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMeshAlignPowell::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

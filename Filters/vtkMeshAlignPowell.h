@@ -190,6 +190,11 @@ protected:
   /**
    * Aligns the suspect to the reference (see the class description).
    */
+  /**
+   * The output is the suspect (input port 0), moved.
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

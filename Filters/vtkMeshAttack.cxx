@@ -300,6 +300,14 @@ std::string vtkMeshAttack::GetAttackTableHelp()
 }
 
 //------------------------------------------------------------------------------
+int vtkMeshAttack::GetInputPortKeptByOutput(int outputPort)
+{
+  const bool movesPoints = this->AttackType == NOISE || this->AttackType == SMOOTHING ||
+    this->AttackType == QUANTIZATION || this->AttackType == SIMILARITY;
+  return outputPort == 0 && movesPoints ? 0 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMeshAttack::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

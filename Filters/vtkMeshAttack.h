@@ -242,6 +242,12 @@ protected:
   /**
    * Applies AttackType (see the class description).
    */
+  /**
+   * The attacks that move points (noise, smoothing, quantization, similarity) keep the
+   * input's points and polygons; the others make new cells.
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -87,6 +87,12 @@ int vtkMeshDistortion::FillOutputPortInformation(int port, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+int vtkMeshDistortion::GetInputPortKeptByOutput(int outputPort)
+{
+  return outputPort == 0 ? 1 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMeshDistortion::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

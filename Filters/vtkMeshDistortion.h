@@ -87,6 +87,11 @@ protected:
   /**
    * Measures the distorted mesh against the reference (see the class description).
    */
+  /**
+   * Output port 0 is the distorted mesh (input port 1) with arrays added.
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -114,6 +114,12 @@ vtkSpectralWatermarkEmbed::~vtkSpectralWatermarkEmbed()
 }
 
 //------------------------------------------------------------------------------
+int vtkSpectralWatermarkEmbed::GetInputPortKeptByOutput(int outputPort)
+{
+  return outputPort == 0 || outputPort == 1 ? 0 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkSpectralWatermarkEmbed::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

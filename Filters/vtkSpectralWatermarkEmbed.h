@@ -163,6 +163,12 @@ protected:
   /**
    * Embeds Message with Key in every patch (see the class description).
    */
+  /**
+   * Both outputs keep the input's points and polygons: the watermarked mesh (its points
+   * moved) and the reference.
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

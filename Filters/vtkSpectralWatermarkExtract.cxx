@@ -271,6 +271,12 @@ int vtkSpectralWatermarkExtract::FillOutputPortInformation(int port, vtkInformat
 }
 
 //------------------------------------------------------------------------------
+int vtkSpectralWatermarkExtract::GetInputPortKeptByOutput(int outputPort)
+{
+  return outputPort == 0 ? 1 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkSpectralWatermarkExtract::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

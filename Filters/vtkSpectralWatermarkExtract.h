@@ -181,6 +181,11 @@ protected:
   /**
    * Reads the suspect's watermark against the reference (see the class description).
    */
+  /**
+   * Output port 0 is the suspect (input port 1) with `WatermarkResidual`.
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

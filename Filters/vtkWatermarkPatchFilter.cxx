@@ -25,6 +25,12 @@ vtkWatermarkPatchFilter::vtkWatermarkPatchFilter()
 }
 
 //------------------------------------------------------------------------------
+int vtkWatermarkPatchFilter::GetInputPortKeptByOutput(int outputPort)
+{
+  return outputPort == 0 ? 0 : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -106,6 +106,11 @@ protected:
   /**
    * Lays out and grows the patches (see the class description).
    */
+  /**
+   * The output is the input with the patch arrays added.
+   */
+  int GetInputPortKeptByOutput(int outputPort) override;
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -37,8 +37,9 @@ embed = SpectralWatermarkEmbed(Input=patches, KeyFile=args.key_file, Message=arg
 embed.UpdatePipeline()
 if OutputPort(embed, 1).GetDataInformation().GetNumberOfPoints() == 0:
     sys.exit("the embedding failed (its error is above)")
-# The results stay on the first rank, where this script runs: its filter object holds them
-# whole, field data and all, and VTK's writer saves them from there. (ParaView's .vtp writer is
+# A mesh read on one rank gives its results on the first rank, where this script runs: its
+# filter object holds them whole, field data and all, and VTK's writer saves them from there.
+# (A mesh spread over the ranks would give each rank its own piece of them instead.) (ParaView's .vtp writer is
 # for one rank only.)
 for port, path in ((0, args.published), (1, args.reference)):
     writer = vtkXMLPolyDataWriter()

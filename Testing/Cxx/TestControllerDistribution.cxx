@@ -4,6 +4,8 @@
 // exchanges, swm::distributedFor() over it, and the embed and extract filters sharing their
 // patches over the ranks with the serial result.
 #include "swmControllerDistribution.h"
+#include "swmPieceTestSupport.h"
+#include "vtkSpectralWatermarkAlgorithm.h"
 
 #include "vtkSpectralWatermarkEmbed.h"
 #include "vtkSpectralWatermarkExtract.h"
@@ -12,8 +14,12 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -23,6 +29,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -69,6 +76,54 @@ struct Pipeline
     this->extract->Update();
   }
 };
+
+/// Each point's coordinates under its global id, for a piece of a numbered mesh.
+std::map<vtkIdType, std::vector<double>> coordinatesByGlobalId(vtkPolyData* mesh)
+{
+  std::map<vtkIdType, std::vector<double>> byId;
+  vtkDataArray* ids = mesh->GetPointData()->GetGlobalIds();
+  for (vtkIdType i = 0; ids && i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    byId[static_cast<vtkIdType>(ids->GetTuple1(i))] = { p[0], p[1], p[2] };
+  }
+  return byId;
+}
+
+/// This rank's piece of `whole`: rank 0 the first half of the cells, with ghost copies of two
+/// of rank 1's, and rank 1 the second half.
+vtkSmartPointer<vtkPolyData> pieceOfThisRank(vtkPolyData* whole)
+{
+  return swmtest::halves(whole)[static_cast<size_t>(ranks()->GetLocalProcessId())];
+}
+
+/// A filter that passes its input on and remembers, on each rank, what RequestData() was given.
+class vtkInputRecorder : public vtkSpectralWatermarkAlgorithm
+{
+public:
+  static vtkInputRecorder* New();
+  vtkTypeMacro(vtkInputRecorder, vtkSpectralWatermarkAlgorithm);
+  const vtkPolyData* LastInput = nullptr;
+  vtkMTimeType LastInputTime = 0;
+
+protected:
+  vtkInputRecorder()
+    : vtkSpectralWatermarkAlgorithm("record", "Recording")
+  {
+  }
+  int GetInputPortKeptByOutput(int outputPort) override { return outputPort == 0 ? 0 : -1; }
+  int RequestData(vtkInformation*, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override
+  {
+    vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+    this->LastInput = input;
+    this->LastInputTime = input->GetMTime();
+    vtkPolyData::GetData(outputVector, 0)->ShallowCopy(input);
+    return 1;
+  }
+};
+vtkStandardNewMacro(vtkInputRecorder);
 } // namespace
 
 TEST(ControllerDistribution, EveryRankGetsEveryRanksBytesInRankOrder)
@@ -169,6 +224,85 @@ TEST(ControllerDistribution, EmbedAndExtractShareTheirPatchesAndGiveTheSerialRes
   {
     ASSERT_NE(read->GetArray(name), nullptr) << name;
     EXPECT_EQ(read->GetArray(name)->GetTuple1(0), expected->GetArray(name)->GetTuple1(0)) << name;
+  }
+}
+
+TEST(ControllerDistribution, ASpreadInputsOutputsGoBackInItsPiecesWithTheSerialResult)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(80);
+  sphere->SetPhiResolution(60);
+  sphere->Update();
+  vtkNew<vtkWatermarkPatchFilter> patches;
+  patches->SetController(nullptr);
+  patches->SetInputData(swmtest::numbered(sphere->GetOutput()));
+  patches->SetPatchSize(600);
+  patches->Update();
+  vtkPolyData* whole = patches->GetOutput();
+  const Pipeline serial(whole, nullptr);
+  const auto piece = pieceOfThisRank(whole);
+  const Pipeline shared(piece, ranks());
+
+  // Each rank holds its own piece of each output, points and cells as its input piece has them,
+  // with the serial result's coordinates at their global ids.
+  const auto expectedPublished = coordinatesByGlobalId(serial.embed->GetOutput(0));
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkPolyData* output = shared.embed->GetOutput(port);
+    EXPECT_EQ(output->GetNumberOfPoints(), piece->GetNumberOfPoints()) << port;
+    EXPECT_EQ(output->GetNumberOfCells(), piece->GetNumberOfCells()) << port;
+    const auto expected = coordinatesByGlobalId(serial.embed->GetOutput(port));
+    for (const auto& [id, xyz] : coordinatesByGlobalId(output))
+    {
+      ASSERT_EQ(xyz, expected.at(id)) << "port " << port << ", global id " << id;
+    }
+  }
+  vtkPolyData* residual = shared.extract->GetOutput(0);
+  EXPECT_EQ(residual->GetNumberOfPoints(), piece->GetNumberOfPoints());
+  ASSERT_NE(residual->GetPointData()->GetArray("WatermarkResidual"), nullptr);
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    vtkFieldData* read = shared.extract->GetOutput(0)->GetFieldData();
+    ASSERT_NE(read->GetArray("BitErrors"), nullptr);
+    EXPECT_EQ(read->GetArray("BitErrors")->GetTuple1(0), 0);
+    EXPECT_EQ(read->GetArray("DetectionScore")->GetTuple1(0),
+      serial.extract->GetOutput(0)->GetFieldData()->GetArray("DetectionScore")->GetTuple1(0));
+  }
+}
+
+TEST(ControllerDistribution, ASpreadInputIsNotGatheredAgainWhileNoPieceChanges)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(13);
+  sphere->Update();
+  const auto piece = pieceOfThisRank(swmtest::numbered(sphere->GetOutput()));
+  vtkNew<vtkInputRecorder> recorder;
+  recorder->SetController(ranks());
+  recorder->SetInputData(piece);
+  recorder->Update();
+  const vtkPolyData* first = recorder->LastInput;
+  const vtkMTimeType firstTime = recorder->LastInputTime;
+  // The filter runs again, its input unchanged: rank 0 is given the same merged mesh.
+  recorder->Modified();
+  recorder->Update();
+  const vtkPolyData* again = recorder->LastInput;
+  const vtkMTimeType againTime = recorder->LastInputTime;
+  // Rank 1's piece changes: the pieces are gathered and merged again.
+  if (ranks()->GetLocalProcessId() == 1)
+  {
+    piece->Modified();
+  }
+  recorder->Modified();
+  recorder->Update();
+  EXPECT_EQ(recorder->GetOutput()->GetNumberOfPoints(), piece->GetNumberOfPoints());
+  EXPECT_EQ(coordinatesByGlobalId(recorder->GetOutput()), coordinatesByGlobalId(piece));
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    EXPECT_NE(first, piece.Get()); // merged from both ranks' pieces
+    EXPECT_EQ(again, first);
+    EXPECT_EQ(againTime, firstTime);
+    EXPECT_NE(recorder->LastInputTime, firstTime);
   }
 }
 

@@ -3,10 +3,12 @@
 // swm::bridge::mergePiecesByGlobalIds, which puts a mesh spread over MPI ranks back in its serial
 // order for the filters (vtkSpectralWatermarkAlgorithm).
 #include "swmPieceMerge.h"
+#include "swmPieceTestSupport.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -20,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
 #include <vector>
 
 namespace
@@ -32,81 +35,15 @@ vtkSmartPointer<vtkPolyData> wholeMesh()
   sphere->SetThetaResolution(24);
   sphere->SetPhiResolution(13);
   sphere->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(sphere->GetOutput());
-  mesh->GetPointData()->Initialize();
-  vtkNew<vtkIdTypeArray> pointIds;
-  pointIds->SetName("GlobalPointIds");
+  auto mesh = swmtest::numbered(sphere->GetOutput());
   vtkNew<vtkDoubleArray> values;
   values->SetName("Value");
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
-    pointIds->InsertNextValue(i);
     values->InsertNextValue(0.5 * static_cast<double>(i));
   }
-  mesh->GetPointData()->SetGlobalIds(pointIds);
   mesh->GetPointData()->AddArray(values);
-  vtkNew<vtkIdTypeArray> cellIds;
-  cellIds->SetName("GlobalCellIds");
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    cellIds->InsertNextValue(c);
-  }
-  mesh->GetCellData()->SetGlobalIds(cellIds);
   return mesh;
-}
-
-/**
- * The cells of `whole` for which `mine` holds, as a piece with its own point numbering: the
- * points in reverse order of first use, so the piece's order is not the serial one. A cell
- * listed in `ghosts` is added again at the end, marked as a duplicate cell.
- */
-template <typename Mine>
-vtkSmartPointer<vtkPolyData> piece(
-  vtkPolyData* whole, Mine mine, const std::vector<vtkIdType>& ghosts = {})
-{
-  std::vector<vtkIdType> cells;
-  for (vtkIdType c = whole->GetNumberOfCells() - 1; c >= 0; --c)
-  {
-    if (mine(c))
-    {
-      cells.push_back(c);
-    }
-  }
-  cells.insert(cells.end(), ghosts.begin(), ghosts.end());
-  std::map<vtkIdType, vtkIdType> local;
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> polys;
-  result->GetPointData()->CopyGlobalIdsOn();
-  result->GetCellData()->CopyGlobalIdsOn();
-  result->GetPointData()->CopyAllocate(whole->GetPointData());
-  result->GetCellData()->CopyAllocate(whole->GetCellData());
-  vtkNew<vtkUnsignedCharArray> ghostType;
-  ghostType->SetName(vtkDataSetAttributes::GhostArrayName());
-  vtkNew<vtkIdList> ids;
-  for (size_t k = 0; k < cells.size(); ++k)
-  {
-    whole->GetCellPoints(cells[k], ids);
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      const vtkIdType global = ids->GetId(i);
-      if (!local.count(global))
-      {
-        local[global] = points->InsertNextPoint(whole->GetPoint(global));
-        result->GetPointData()->CopyData(whole->GetPointData(), global, local[global]);
-      }
-      ids->SetId(i, local[global]);
-    }
-    polys->InsertNextCell(ids);
-    result->GetCellData()->CopyData(whole->GetCellData(), cells[k], static_cast<vtkIdType>(k));
-    const bool ghost = k >= cells.size() - ghosts.size();
-    ghostType->InsertNextValue(ghost ? vtkDataSetAttributes::DUPLICATECELL : 0);
-  }
-  result->SetPoints(points);
-  result->SetPolys(polys);
-  result->GetCellData()->AddArray(ghostType);
-  return result;
 }
 
 std::vector<vtkPolyData*> raw(const std::vector<vtkSmartPointer<vtkPolyData>>& pieces)
@@ -124,13 +61,9 @@ std::vector<vtkPolyData*> raw(const std::vector<vtkSmartPointer<vtkPolyData>>& p
 TEST(PieceMerge, PiecesWithGlobalIdsGiveTheSerialMeshBack)
 {
   const auto whole = wholeMesh();
-  const vtkIdType last = whole->GetNumberOfCells() - 1;
   // The first piece also holds ghost copies of two of the second piece's cells; they sort
   // first, so only the ghost flag keeps the owner's copy (its "Owner" value) in the result.
-  const std::vector<vtkSmartPointer<vtkPolyData>> pieces{
-    piece(whole, [&](vtkIdType c) { return 2 * c < whole->GetNumberOfCells(); }, { last, 3 }),
-    piece(whole, [&](vtkIdType c) { return 2 * c >= whole->GetNumberOfCells(); }),
-  };
+  const auto pieces = swmtest::halves(whole);
   for (int p = 0; p < 2; ++p)
   {
     vtkNew<vtkDoubleArray> owner;
@@ -180,8 +113,8 @@ TEST(PieceMerge, PiecesWithGlobalIdsGiveTheSerialMeshBack)
 TEST(PieceMerge, PiecesThatCannotBeMergedSayWhy)
 {
   const auto whole = wholeMesh();
-  auto first = piece(whole, [](vtkIdType c) { return c % 2 == 0; });
-  auto second = piece(whole, [](vtkIdType c) { return c % 2 == 1; });
+  auto first = swmtest::piece(whole, [](vtkIdType c) { return c % 2 == 0; });
+  auto second = swmtest::piece(whole, [](vtkIdType c) { return c % 2 == 1; });
   vtkNew<vtkPolyData> merged;
 
   // Two copies of a point that disagree (interleaved cells share every point).
@@ -219,4 +152,100 @@ TEST(PieceMerge, PiecesThatCannotBeMergedSayWhy)
   lined->SetLines(lines);
   const std::string notPolygons = swm::bridge::mergePiecesByGlobalIds({ first, lined }, merged);
   EXPECT_NE(notPolygons.find("other than polygons"), std::string::npos) << notPolygons;
+}
+
+TEST(PieceMerge, AnOutputOfTheMergedMeshGoesBackInTheInputsPieces)
+{
+  const auto whole = wholeMesh();
+  const auto pieces = swmtest::halves(whole);
+  vtkNew<vtkPolyData> merged;
+  ASSERT_EQ(swm::bridge::mergePiecesByGlobalIds(raw(pieces), merged), "");
+
+  // What a filter makes of the merged mesh: its points moved, a point array (the active
+  // scalars), a cell array and field data added, its global ids dropped.
+  vtkNew<vtkPolyData> output;
+  output->DeepCopy(merged);
+  output->GetPointData()->SetGlobalIds(nullptr);
+  vtkNew<vtkDoubleArray> moved;
+  moved->SetName("Moved");
+  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+  {
+    double xyz[3];
+    output->GetPoint(i, xyz);
+    xyz[2] += 0.25 * static_cast<double>(i);
+    output->GetPoints()->SetPoint(i, xyz);
+    moved->InsertNextValue(static_cast<double>(i));
+  }
+  output->GetPointData()->SetScalars(moved);
+  vtkNew<vtkDoubleArray> cellValue;
+  cellValue->SetName("CellValue");
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+  {
+    cellValue->InsertNextValue(3.0 * static_cast<double>(c));
+  }
+  output->GetCellData()->AddArray(cellValue);
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("Verdict");
+  field->InsertNextValue(1.0);
+  output->GetFieldData()->AddArray(field);
+
+  vtkNew<vtkIdList> pieceCell;
+  vtkNew<vtkIdList> shareCell;
+  for (const auto& p : pieces)
+  {
+    vtkNew<vtkPolyData> share;
+    ASSERT_EQ(swm::bridge::outputForPiece(p, merged, output, share), "");
+    ASSERT_EQ(share->GetNumberOfPoints(), p->GetNumberOfPoints());
+    ASSERT_EQ(share->GetNumberOfCells(), p->GetNumberOfCells());
+    vtkDataArray* pointIds = share->GetPointData()->GetGlobalIds();
+    ASSERT_NE(pointIds, nullptr);
+    for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
+    {
+      const auto global = static_cast<vtkIdType>(pointIds->GetTuple1(i));
+      ASSERT_EQ(global, static_cast<vtkIdType>(p->GetPointData()->GetGlobalIds()->GetTuple1(i)));
+      double expected[3];
+      double got[3];
+      output->GetPoint(global, expected); // the merged order is the global ids' order
+      share->GetPoint(i, got);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        ASSERT_EQ(got[axis], expected[axis]) << "point " << i;
+      }
+      ASSERT_EQ(share->GetPointData()->GetScalars()->GetTuple1(i), static_cast<double>(global));
+      ASSERT_EQ(share->GetPointData()->GetArray("Value")->GetTuple1(i), 0.5 * global);
+    }
+    for (vtkIdType c = 0; c < p->GetNumberOfCells(); ++c)
+    {
+      p->GetCellPoints(c, pieceCell);
+      share->GetCellPoints(c, shareCell);
+      ASSERT_EQ(shareCell->GetNumberOfIds(), pieceCell->GetNumberOfIds());
+      for (vtkIdType i = 0; i < shareCell->GetNumberOfIds(); ++i)
+      {
+        ASSERT_EQ(shareCell->GetId(i), pieceCell->GetId(i));
+      }
+      const double global = p->GetCellData()->GetGlobalIds()->GetTuple1(c);
+      ASSERT_EQ(share->GetCellData()->GetGlobalIds()->GetTuple1(c), global);
+      ASSERT_EQ(share->GetCellData()->GetArray("CellValue")->GetTuple1(c), 3.0 * global);
+    }
+    // The piece's ghost flags, not the output's (which has none).
+    EXPECT_EQ(share->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()),
+      p->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+    ASSERT_NE(share->GetFieldData()->GetArray("Verdict"), nullptr);
+  }
+  EXPECT_NE(pieces[0]->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()), nullptr);
+
+  // An output with other points than the merged input's, and a piece that names an id the
+  // merged input lacks, are refused.
+  vtkNew<vtkPolyData> share;
+  vtkNew<vtkPolyData> fewer;
+  fewer->DeepCopy(output);
+  fewer->GetPoints()->SetNumberOfPoints(output->GetNumberOfPoints() - 1);
+  EXPECT_NE(swm::bridge::outputForPiece(pieces[1], merged, fewer, share)
+              .find("does not keep the input's points"),
+    std::string::npos);
+  auto stranger = vtkSmartPointer<vtkPolyData>::New();
+  stranger->DeepCopy(pieces[1]);
+  stranger->GetPointData()->GetGlobalIds()->SetTuple1(0, 1e6);
+  EXPECT_NE(
+    swm::bridge::outputForPiece(stranger, merged, output, share).find("lacks"), std::string::npos);
 }

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The whole pipeline in pvbatch on two MPI ranks, with the mesh and the suspect spread over them
 by RedistributeDataSet (after Generate Global Ids), gives the serial run's results bit for bit:
-patches, embed, noise, alignment, resampling and extraction.
+patches, embed, noise, alignment, resampling and extraction; and every output that keeps a
+spread input's points comes back spread in that input's pieces.
 
     python3 TestDistributedPipeline.py PVBATCH MPIEXEC PLUGIN MESH
 runs the serial pvbatch and `MPIEXEC -n 2 pvbatch` on this same file (as its worker) and
@@ -33,18 +34,40 @@ def worker(plugin, mesh_path, out_path):
     # "Generate Global Ids" is GenerateGlobalIds in ParaView 5.11, and may be renamed later.
     global_ids = getattr(pvs, "GenerateGlobalIds", None) or getattr(pvs, "GlobalPointAndCellIds")
 
-    def spread(source):
+    def spread(source, with_new_ids=True):
         """The source over every rank, as RedistributeDataSet leaves it, with global ids."""
         if ranks == 1:
             return source
-        return pvs.ExtractSurface(Input=pvs.RedistributeDataSet(Input=global_ids(Input=source)))
+        numbered = global_ids(Input=source) if with_new_ids else source
+        return pvs.ExtractSurface(Input=pvs.RedistributeDataSet(Input=numbered))
 
-    def points_of(proxy, port=0):
+    spread_outputs = []  # outputs that came back in pieces on more than one rank
+
+    def by_global_id(mesh, value_of, name):
+        """Each point's value under its global id (its serial index on one rank); every copy of a
+        point that two ranks' pieces share must agree."""
+        ids = mesh.GetPointData().GetGlobalIds()
+        if ranks == 1:
+            return [value_of(i) for i in range(mesh.GetNumberOfPoints())]
+        check(ids is not None, "%s: the pieces lost their global ids" % name)
+        values = {}
+        for i in range(mesh.GetNumberOfPoints()):
+            gid = int(ids.GetTuple1(i))
+            check(values.setdefault(gid, value_of(i)) == value_of(i),
+                  "%s: two pieces disagree on point %d" % (name, gid))
+        check(sorted(values) == list(range(len(values))), "%s: global ids missing" % name)
+        if mesh.GetNumberOfPoints() > len(values):
+            spread_outputs.append(name)
+        return [values[gid] for gid in range(len(values))]
+
+    def points_of(proxy, port=0, name="output"):
         mesh = servermanager.Fetch(proxy, idx=port)
-        return [repr(mesh.GetPoint(i)) for i in range(mesh.GetNumberOfPoints())]
+        return by_global_id(mesh, lambda i: repr(mesh.GetPoint(i)), name)
 
-    def values_of(array):
-        return [array.GetValue(i) for i in range(array.GetNumberOfValues())]
+    def values_of(proxy, array_name, name):
+        mesh = servermanager.Fetch(proxy)
+        array = mesh.GetPointData().GetArray(array_name)
+        return by_global_id(mesh, lambda i: array.GetValue(i), name)
 
     def fields_of(proxy, port=0):
         fields = servermanager.Fetch(proxy, idx=port).GetFieldData()
@@ -67,7 +90,9 @@ def worker(plugin, mesh_path, out_path):
                                                    Message="0xc0ffee", ChipRate=3,
                                                    Strength=0.002)
     noisy = pvs.MeshNoise(Input=pvs.OutputPort(embed, 0), Amplitude=0.001, Seed=3)
-    suspect = spread(noisy)
+    # The noisy mesh comes back in the published mesh's pieces, with its global ids (the serial
+    # order); new ids for those pieces would number them by rank instead.
+    suspect = spread(noisy, with_new_ids=False)
     aligned = pvs.MeshAlignPowell(Suspect=suspect, Reference=pvs.OutputPort(embed, 1))
     resampled = pvs.ConnectivityResample(Suspect=aligned, Reference=pvs.OutputPort(embed, 1))
     extract = pvs.SpectralWatermarkExtract(Reference=pvs.OutputPort(embed, 1), Suspect=resampled,
@@ -75,14 +100,20 @@ def worker(plugin, mesh_path, out_path):
     extract.UpdatePipeline()
     result = {
         "ranks": ranks,
-        "patch ids": values_of(servermanager.Fetch(patches).GetPointData().GetArray("PatchId")),
-        "published": points_of(embed, 0),
-        "reference": points_of(embed, 1),
+        "patch ids": values_of(patches, "PatchId", "patches"),
+        "published": points_of(embed, 0, "published"),
+        "reference": points_of(embed, 1, "reference"),
         "reference fields": fields_of(embed, 1),
-        "aligned": points_of(aligned),
-        "resampled": points_of(resampled),
+        "aligned": points_of(aligned, name="aligned"),
+        "resampled": points_of(resampled, name="resampled"),
+        "residual": values_of(extract, "WatermarkResidual", "residual"),
         "extraction fields": fields_of(extract),
     }
+    # Every output that keeps a spread input's points goes back to the ranks in pieces.
+    check(ranks == 1 or sorted(spread_outputs) == sorted(
+        ["patches", "published", "reference", "aligned", "resampled", "residual"]),
+        "outputs left whole on one rank: %s were spread" % spread_outputs)
+    result["spread outputs"] = len(spread_outputs)
     with open(out_path, "w") as out:
         json.dump(result, out)
 
@@ -104,12 +135,14 @@ def driver(pvbatch, mpiexec, plugin, mesh_path):
     check(serial["ranks"] == 1 and spread["ranks"] == 2, (serial["ranks"], spread["ranks"]))
     check(serial["extraction fields"]["BitErrors"] == ["0"], serial["extraction fields"])
     for part in serial:
-        if part != "ranks":
+        if part not in ("ranks", "spread outputs"):
             check(spread[part] == serial[part],
                   "the two-rank run's %s differs from the serial run's" % part)
     print("2 ranks, mesh and suspect redistributed: the serial run's patches, published mesh, "
-          "reference, alignment, resampling and extraction, bit for bit (%d points, BitErrors %s)"
-          % (len(serial["published"]), serial["extraction fields"]["BitErrors"][0]))
+          "reference, alignment, resampling and extraction, bit for bit (%d points, BitErrors %s),"
+          " %d outputs back in the input's pieces"
+          % (len(serial["published"]), serial["extraction fields"]["BitErrors"][0],
+             spread["spread outputs"]))
 
 
 if len(sys.argv) > 1 and sys.argv[1] == "--worker":
