@@ -131,6 +131,51 @@ void copyForPiece(vtkDataSetAttributes* from, vtkIdList* positions, vtkDataSetAt
 
 } // namespace
 
+bool sameMesh(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfVerts() != b->GetNumberOfVerts() ||
+    a->GetNumberOfLines() != b->GetNumberOfLines() ||
+    a->GetNumberOfPolys() != b->GetNumberOfPolys() ||
+    a->GetNumberOfStrips() != b->GetNumberOfStrips())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    double q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
+    {
+      return false;
+    }
+  }
+  const auto sameCells = [](vtkCellArray* x, vtkCellArray* y)
+  {
+    vtkDataArray* arrays[2][2] = { { x->GetOffsetsArray(), y->GetOffsetsArray() },
+      { x->GetConnectivityArray(), y->GetConnectivityArray() } };
+    for (const auto& pair : arrays)
+    {
+      if (pair[0]->GetNumberOfTuples() != pair[1]->GetNumberOfTuples())
+      {
+        return false;
+      }
+      for (vtkIdType k = 0; k < pair[0]->GetNumberOfTuples(); ++k)
+      {
+        if (pair[0]->GetTuple1(k) != pair[1]->GetTuple1(k))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  return sameCells(a->GetVerts(), b->GetVerts()) && sameCells(a->GetLines(), b->GetLines()) &&
+    sameCells(a->GetPolys(), b->GetPolys()) && sameCells(a->GetStrips(), b->GetStrips());
+}
+
 std::string outputForPiece(
   vtkPolyData* piece, vtkPolyData* merged, vtkPolyData* output, vtkPolyData* share)
 {

@@ -29,6 +29,13 @@ namespace bridge
 std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkPolyData* merged);
 
 /**
+ * Whether `a` and `b` are one mesh: the same points, bit for bit, and the same cells. Pieces
+ * that all are one mesh are copies of it, not parts: VTK's vtkCleanPolyData (ParaView's
+ * *Clean*), with its default PieceInvariant, gives every rank the whole of a mesh read on one.
+ */
+bool sameMesh(vtkPolyData* a, vtkPolyData* b);
+
+/**
  * The share of `output` that belongs to `piece`, one of the pieces mergePiecesByGlobalIds() put
  * together into `merged`, for an output that keeps merged's points and polygons one for one (a
  * filter that moves points or adds arrays): the piece's points in its own order, with the

@@ -40,9 +40,10 @@ void emptyOutputs(vtkAlgorithm* algorithm, vtkInformationVector* outputVector)
 }
 
 /**
- * One input whole, from the pieces the ranks gathered: the one piece that is not empty, or the
- * pieces put back together by their global ids; nullptr when every piece is empty. `why` gets
- * what stops a merge.
+ * One input whole, from the pieces the ranks gathered: the one piece that is not empty, the
+ * mesh when every rank that holds one holds a copy of the same mesh, or the pieces put back
+ * together by their global ids; nullptr when every piece is empty. `why` gets what stops a
+ * merge; `merged` says whether the pieces were put together.
  */
 vtkSmartPointer<vtkPolyData> wholeInput(const std::vector<vtkSmartPointer<vtkDataObject>>& pieces,
   int ranks, std::string& why, bool& merged)
@@ -57,7 +58,13 @@ vtkSmartPointer<vtkPolyData> wholeInput(const std::vector<vtkSmartPointer<vtkDat
       held.push_back(mesh);
     }
   }
-  if (held.size() <= 1)
+  // Copies of one mesh on several ranks (ParaView's Clean leaves them) are that mesh.
+  const auto copies = [&held]
+  {
+    return std::all_of(held.begin() + 1, held.end(),
+      [&held](vtkPolyData* mesh) { return swm::bridge::sameMesh(held[0], mesh); });
+  };
+  if (held.size() <= 1 || copies())
   {
     return held.empty() ? nullptr : held[0];
   }

@@ -77,6 +77,23 @@ struct Pipeline
   }
 };
 
+/// A sphere with patches of `patchSize` vertices, made on this process alone; `numbered` gives it
+/// global ids 0..n-1 first.
+vtkSmartPointer<vtkPolyData> patchedSphere(int theta, int phi, int patchSize, bool numbered = false)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  sphere->Update();
+  vtkNew<vtkWatermarkPatchFilter> patches;
+  patches->SetController(nullptr);
+  patches->SetInputData(
+    numbered ? swmtest::numbered(sphere->GetOutput()).Get() : sphere->GetOutput());
+  patches->SetPatchSize(patchSize);
+  patches->Update();
+  return patches->GetOutput();
+}
+
 /// Each point's coordinates under its global id, for a piece of a numbered mesh.
 std::map<vtkIdType, std::vector<double>> coordinatesByGlobalId(vtkPolyData* mesh)
 {
@@ -191,15 +208,7 @@ TEST(ControllerDistribution, DistributedForRunsEachIndexOnOneRankAndGivesEveryRa
 
 TEST(ControllerDistribution, EmbedAndExtractShareTheirPatchesAndGiveTheSerialResult)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(80);
-  sphere->SetPhiResolution(60);
-  vtkNew<vtkWatermarkPatchFilter> patches;
-  patches->SetController(nullptr);
-  patches->SetInputConnection(sphere->GetOutputPort());
-  patches->SetPatchSize(600);
-  patches->Update();
-  vtkPolyData* mesh = patches->GetOutput();
+  const auto mesh = patchedSphere(80, 60, 600);
   ASSERT_GT(mesh->GetNumberOfPoints(), 4000);
   const Pipeline serial(mesh, nullptr);
   ASSERT_EQ(serial.extract->GetOutput()->GetFieldData()->GetArray("BitErrors")->GetTuple1(0), 0);
@@ -207,7 +216,7 @@ TEST(ControllerDistribution, EmbedAndExtractShareTheirPatchesAndGiveTheSerialRes
   // The mesh on rank 0 alone, as a reader leaves it; both ranks share the patches.
   vtkNew<vtkPolyData> nothing;
   const bool root = ranks()->GetLocalProcessId() == 0;
-  const Pipeline shared(root ? mesh : nothing.Get(), ranks());
+  const Pipeline shared(root ? mesh.Get() : nothing.Get(), ranks());
   vtkPolyData* published = shared.embed->GetOutput(0);
   vtkPolyData* reference = shared.embed->GetOutput(1);
   vtkFieldData* read = shared.extract->GetOutput()->GetFieldData();
@@ -229,16 +238,7 @@ TEST(ControllerDistribution, EmbedAndExtractShareTheirPatchesAndGiveTheSerialRes
 
 TEST(ControllerDistribution, ASpreadInputsOutputsGoBackInItsPiecesWithTheSerialResult)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(80);
-  sphere->SetPhiResolution(60);
-  sphere->Update();
-  vtkNew<vtkWatermarkPatchFilter> patches;
-  patches->SetController(nullptr);
-  patches->SetInputData(swmtest::numbered(sphere->GetOutput()));
-  patches->SetPatchSize(600);
-  patches->Update();
-  vtkPolyData* whole = patches->GetOutput();
+  const auto whole = patchedSphere(80, 60, 600, true);
   const Pipeline serial(whole, nullptr);
   const auto piece = pieceOfThisRank(whole);
   const Pipeline shared(piece, ranks());
@@ -267,6 +267,25 @@ TEST(ControllerDistribution, ASpreadInputsOutputsGoBackInItsPiecesWithTheSerialR
     EXPECT_EQ(read->GetArray("BitErrors")->GetTuple1(0), 0);
     EXPECT_EQ(read->GetArray("DetectionScore")->GetTuple1(0),
       serial.extract->GetOutput(0)->GetFieldData()->GetArray("DetectionScore")->GetTuple1(0));
+  }
+}
+
+TEST(ControllerDistribution, ACopyOfOneMeshOnEveryRankIsThatMesh)
+{
+  const auto patched = patchedSphere(40, 30, 300);
+  // Every rank holds the whole mesh, without global ids, as ParaView's Clean leaves it.
+  const Pipeline serial(patched, nullptr);
+  const Pipeline copies(patched, ranks());
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    EXPECT_EQ(coordinates(copies.embed->GetOutput(0)), coordinates(serial.embed->GetOutput(0)));
+    vtkDataArray* errors = copies.extract->GetOutput()->GetFieldData()->GetArray("BitErrors");
+    ASSERT_NE(errors, nullptr);
+    EXPECT_EQ(errors->GetTuple1(0), 0);
+  }
+  else
+  {
+    EXPECT_EQ(copies.embed->GetOutput(0)->GetNumberOfPoints(), 0);
   }
 }
 
@@ -308,14 +327,7 @@ TEST(ControllerDistribution, ASpreadInputIsNotGatheredAgainWhileNoPieceChanges)
 
 TEST(ControllerDistribution, RankZerosKeyFileServesEveryRankAndAFailureOnOneRankEndsAll)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(40);
-  sphere->SetPhiResolution(30);
-  vtkNew<vtkWatermarkPatchFilter> patches;
-  patches->SetController(nullptr);
-  patches->SetInputConnection(sphere->GetOutputPort());
-  patches->SetPatchSize(300);
-  patches->Update();
+  const auto patched = patchedSphere(40, 30, 300);
   const bool root = ranks()->GetLocalProcessId() == 0;
   const std::string keyFile = ::testing::TempDir() + "swm-ranks-key-" +
     std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".txt";
@@ -329,7 +341,7 @@ TEST(ControllerDistribution, RankZerosKeyFileServesEveryRankAndAFailureOnOneRank
   {
     auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
     embed->SetController(ranks());
-    embed->SetInputData(root ? patches->GetOutput() : nothing.Get());
+    embed->SetInputData(root ? patched.Get() : nothing.Get());
     embed->SetKeyFile(file);
     embed->SetMessage(message);
     const int ok = embed->GetExecutive()->Update();
@@ -337,7 +349,7 @@ TEST(ControllerDistribution, RankZerosKeyFileServesEveryRankAndAFailureOnOneRank
   };
   // The other ranks' KeyFile names a file that is not there: rank 0 reads its own and sends it.
   const auto shared = embedded(root ? keyFile.c_str() : "/no/such/key/file", "0xc0ffee");
-  const Pipeline alone(patches->GetOutput(), nullptr);
+  const Pipeline alone(patched, nullptr);
   EXPECT_EQ(shared.first, 1);
   if (root)
   {

@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -248,4 +249,26 @@ TEST(PieceMerge, AnOutputOfTheMergedMeshGoesBackInTheInputsPieces)
   stranger->GetPointData()->GetGlobalIds()->SetTuple1(0, 1e6);
   EXPECT_NE(
     swm::bridge::outputForPiece(stranger, merged, output, share).find("lacks"), std::string::npos);
+}
+
+TEST(PieceMerge, CopiesOfOneMeshAreTold)
+{
+  const auto whole = wholeMesh();
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(whole);
+  EXPECT_TRUE(swm::bridge::sameMesh(whole, copy));
+  // A point moved, or a polygon's points in another order, make another mesh.
+  double xyz[3];
+  copy->GetPoint(5, xyz);
+  xyz[1] = std::nextafter(static_cast<float>(xyz[1]), 2.0F); // the sphere's points are floats
+  copy->GetPoints()->SetPoint(5, xyz);
+  EXPECT_FALSE(swm::bridge::sameMesh(whole, copy));
+  copy->DeepCopy(whole);
+  vtkNew<vtkIdList> cell;
+  copy->GetCellPoints(2, cell);
+  copy->ReplaceCell(
+    2, 3, std::vector<vtkIdType>{ cell->GetId(1), cell->GetId(0), cell->GetId(2) }.data());
+  EXPECT_FALSE(swm::bridge::sameMesh(whole, copy));
+  // Half of the mesh is not the mesh.
+  EXPECT_FALSE(swm::bridge::sameMesh(whole, swmtest::halves(whole)[1]));
 }

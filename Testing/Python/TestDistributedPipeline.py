@@ -42,12 +42,14 @@ def worker(plugin, mesh_path, out_path):
         return pvs.ExtractSurface(Input=pvs.RedistributeDataSet(Input=numbered))
 
     spread_outputs = []  # outputs that came back in pieces on more than one rank
+    whole_outputs = ["cleaned patches"]  # outputs of a mesh that every rank holds whole
 
     def by_global_id(mesh, value_of, name):
-        """Each point's value under its global id (its serial index on one rank); every copy of a
-        point that two ranks' pieces share must agree."""
+        """Each point's value under its global id (its serial index on one rank, or for an output
+        that is whole on the first rank); every copy of a point that two ranks' pieces share must
+        agree."""
         ids = mesh.GetPointData().GetGlobalIds()
-        if ranks == 1:
+        if ranks == 1 or name in whole_outputs:
             return [value_of(i) for i in range(mesh.GetNumberOfPoints())]
         check(ids is not None, "%s: the pieces lost their global ids" % name)
         values = {}
@@ -86,6 +88,9 @@ def worker(plugin, mesh_path, out_path):
         check(pieces > reader.GetDataInformation().GetNumberOfPoints(),
               "the mesh was not spread over the ranks (%d points)" % pieces)
     patches = pvs.WatermarkPatches(Input=source, PatchSize=1000)
+    # ParaView's Clean, piece invariant by default, gives every rank a copy of the whole mesh:
+    # that is the mesh, not pieces of it.
+    cleaned = pvs.WatermarkPatches(Input=pvs.Clean(Input=reader), PatchSize=1000)
     embed = pvs.SpectralWatermarkEmbed(Input=patches, Key="mpi key",
                                                    Message="0xc0ffee", ChipRate=3,
                                                    Strength=0.002)
@@ -101,6 +106,7 @@ def worker(plugin, mesh_path, out_path):
     result = {
         "ranks": ranks,
         "patch ids": values_of(patches, "PatchId", "patches"),
+        "cleaned patch ids": values_of(cleaned, "PatchId", "cleaned patches"),
         "published": points_of(embed, 0, "published"),
         "reference": points_of(embed, 1, "reference"),
         "reference fields": fields_of(embed, 1),
