@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 namespace swm
 {
@@ -57,6 +58,32 @@ void sharedFields(const std::vector<vtkPolyData*>& pieces, Attributes attributes
       fields.IntersectFieldList(attributes(pieces[p]));
     }
   }
+}
+
+/// Whether two cell arrays hold the same cells, point for point.
+bool sameCells(vtkCellArray* x, vtkCellArray* y)
+{
+  if (x == y)
+  {
+    return true;
+  }
+  vtkDataArray* arrays[2][2] = { { x->GetOffsetsArray(), y->GetOffsetsArray() },
+    { x->GetConnectivityArray(), y->GetConnectivityArray() } };
+  for (const auto& pair : arrays)
+  {
+    if (pair[0]->GetNumberOfTuples() != pair[1]->GetNumberOfTuples())
+    {
+      return false;
+    }
+    for (vtkIdType k = 0; k < pair[0]->GetNumberOfTuples(); ++k)
+    {
+      if (pair[0]->GetTuple1(k) != pair[1]->GetTuple1(k))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 /**
@@ -152,37 +179,37 @@ bool sameMesh(vtkPolyData* a, vtkPolyData* b)
       return false;
     }
   }
-  const auto sameCells = [](vtkCellArray* x, vtkCellArray* y)
-  {
-    vtkDataArray* arrays[2][2] = { { x->GetOffsetsArray(), y->GetOffsetsArray() },
-      { x->GetConnectivityArray(), y->GetConnectivityArray() } };
-    for (const auto& pair : arrays)
-    {
-      if (pair[0]->GetNumberOfTuples() != pair[1]->GetNumberOfTuples())
-      {
-        return false;
-      }
-      for (vtkIdType k = 0; k < pair[0]->GetNumberOfTuples(); ++k)
-      {
-        if (pair[0]->GetTuple1(k) != pair[1]->GetTuple1(k))
-        {
-          return false;
-        }
-      }
-    }
-    return true;
-  };
   return sameCells(a->GetVerts(), b->GetVerts()) && sameCells(a->GetLines(), b->GetLines()) &&
     sameCells(a->GetPolys(), b->GetPolys()) && sameCells(a->GetStrips(), b->GetStrips());
+}
+
+void keepStructure(vtkPolyData* piece, vtkPolyData* structure)
+{
+  structure->Initialize();
+  structure->SetPolys(piece->GetPolys());
+  const std::pair<vtkDataSetAttributes*, vtkDataSetAttributes*> parts[] = {
+    { piece->GetPointData(), structure->GetPointData() },
+    { piece->GetCellData(), structure->GetCellData() },
+  };
+  for (const auto& [from, to] : parts)
+  {
+    to->SetGlobalIds(from->GetGlobalIds());
+    if (vtkAbstractArray* ghosts = from->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()))
+    {
+      to->AddArray(ghosts);
+    }
+  }
 }
 
 std::string outputForPiece(
   vtkPolyData* piece, vtkPolyData* merged, vtkPolyData* output, vtkPolyData* share)
 {
   share->Initialize();
+  // The polygons themselves, not only their number: a filter that reordered them would
+  // otherwise get the piece's old connectivity.
   if (output->GetNumberOfPoints() != merged->GetNumberOfPoints() ||
-    output->GetNumberOfPolys() != merged->GetNumberOfPolys() ||
-    output->GetNumberOfCells() != output->GetNumberOfPolys())
+    output->GetNumberOfCells() != output->GetNumberOfPolys() ||
+    !sameCells(output->GetPolys(), merged->GetPolys()))
   {
     return "the output does not keep the input's points and polygons";
   }
@@ -198,12 +225,16 @@ std::string outputForPiece(
   {
     return "a piece has a global id that the merged input lacks";
   }
-  if (piece->GetNumberOfPoints() > 0)
+  if (pointPositions->GetNumberOfIds() > 0)
   {
+    vtkDataArray* coordinates = output->GetPoints()->GetData();
+    auto copy = vtk::TakeSmartPointer(coordinates->NewInstance());
+    copy->SetName(coordinates->GetName());
+    copy->SetNumberOfComponents(3);
+    copy->SetNumberOfTuples(pointPositions->GetNumberOfIds());
+    coordinates->GetTuples(pointPositions, copy);
     vtkNew<vtkPoints> points;
-    points->SetDataType(output->GetPoints()->GetDataType());
-    points->SetNumberOfPoints(piece->GetNumberOfPoints());
-    output->GetPoints()->GetData()->GetTuples(pointPositions, points->GetData());
+    points->SetData(copy);
     share->SetPoints(points);
   }
   vtkNew<vtkCellArray> polygons;

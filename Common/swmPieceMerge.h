@@ -36,12 +36,19 @@ std::string mergePiecesByGlobalIds(const std::vector<vtkPolyData*>& pieces, vtkP
 bool sameMesh(vtkPolyData* a, vtkPolyData* b);
 
 /**
- * The share of `output` that belongs to `piece`, one of the pieces mergePiecesByGlobalIds() put
- * together into `merged`, for an output that keeps merged's points and polygons one for one (a
- * filter that moves points or adds arrays): the piece's points in its own order, with the
- * output's coordinates and point arrays at their global ids; the piece's polygons, ghost cells
- * included, with the output's cell arrays; the piece's global ids and ghost flags; and the
- * output's field data. So a filter's result goes back to the ranks the input came from.
+ * What outputForPiece() needs of `piece`, into `structure`: its polygons, its point and cell
+ * global ids and its ghost flags, shared with it; no coordinates and no other arrays.
+ */
+void keepStructure(vtkPolyData* piece, vtkPolyData* structure);
+
+/**
+ * The share of `output` that belongs to `piece` (the piece, or its keepStructure()), one of the
+ * pieces mergePiecesByGlobalIds() put together into `merged`, for an output that keeps merged's
+ * points and polygons one for one (a filter that moves points or adds arrays): the piece's
+ * points in its own order, with the output's coordinates and point arrays at their global ids;
+ * the piece's polygons, ghost cells included, with the output's cell arrays; the piece's global
+ * ids and ghost flags; and the output's field data. So a filter's result goes back to the ranks
+ * the input came from.
  *
  * Returns "" on success, and otherwise why the output cannot be shared out: it does not have
  * merged's points and polygons, or `piece` names a global id that merged lacks.

@@ -12,10 +12,12 @@
 #include "vtkCommunicator.h"
 #include "vtkDataObject.h"
 #include "vtkDemandDrivenPipeline.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkVersionMacros.h"
@@ -82,24 +84,40 @@ vtkSmartPointer<vtkPolyData> wholeInput(const std::vector<vtkSmartPointer<vtkDat
   return whole;
 }
 
-/// Each rank's share of `output`, made from the pieces `whole` was merged from; empty, with
-/// `why`, when the output does not keep the whole input's points.
+/// What ScatterOutputs() needs of a piece, kept between requests in place of the piece itself.
+vtkSmartPointer<vtkPolyData> skeletonOf(vtkDataObject* received)
+{
+  auto skeleton = vtkSmartPointer<vtkPolyData>::New();
+  if (auto* piece = vtkPolyData::SafeDownCast(received))
+  {
+    swm::bridge::keepStructure(piece, skeleton);
+  }
+  return skeleton;
+}
+
+/// Each rank's share of `output`, made from the skeletons of the pieces `whole` was merged from;
+/// empty, with `why`, when the output does not keep the whole input's points and polygons.
 std::vector<vtkSmartPointer<vtkPolyData>> sharesOf(
-  const std::vector<vtkSmartPointer<vtkDataObject>>& pieces, vtkPolyData* whole,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& skeletons, vtkPolyData* whole,
   vtkPolyData* output, std::string& why)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> shares;
-  for (const auto& received : pieces)
+  for (const auto& skeleton : skeletons)
   {
     auto share = vtkSmartPointer<vtkPolyData>::New();
-    auto* piece = vtkPolyData::SafeDownCast(received);
-    if (piece && (piece->GetNumberOfPoints() > 0 || piece->GetNumberOfCells() > 0))
+    if (skeleton->GetNumberOfCells() > 0 ||
+      (skeleton->GetPointData()->GetGlobalIds() &&
+        skeleton->GetPointData()->GetGlobalIds()->GetNumberOfTuples() > 0))
     {
-      why = swm::bridge::outputForPiece(piece, whole, output, share);
+      why = swm::bridge::outputForPiece(skeleton, whole, output, share);
       if (!why.empty())
       {
         return {};
       }
+    }
+    else
+    {
+      share->GetFieldData()->ShallowCopy(output->GetFieldData()); // the filter's results
     }
     shares.push_back(share);
   }
@@ -111,10 +129,11 @@ constexpr int outputPieceTag = 827461;
 } // namespace
 
 //------------------------------------------------------------------------------
-/// On rank 0, an input that was put back together from the ranks' pieces, with the pieces.
+/// On rank 0, an input that was put back together from the ranks' pieces, with what
+/// ScatterOutputs() needs of each piece (its polygons, global ids and ghost flags), by rank.
 struct vtkSpectralWatermarkAlgorithm::SpreadInput
 {
-  std::vector<vtkSmartPointer<vtkDataObject>> pieces; // by rank, rank 0's as the pipeline gave it
+  std::vector<vtkSmartPointer<vtkPolyData>> pieces;
   vtkSmartPointer<vtkPolyData> whole;
 };
 
@@ -152,9 +171,6 @@ vtkSpectralWatermarkAlgorithm::~vtkSpectralWatermarkAlgorithm()
 {
   this->SetController(nullptr);
 }
-
-//------------------------------------------------------------------------------
-vtkCxxSetObjectMacro(vtkSpectralWatermarkAlgorithm, Controller, vtkMultiProcessController);
 
 //------------------------------------------------------------------------------
 std::shared_ptr<const swm::Distribution> vtkSpectralWatermarkAlgorithm::GetWorkDistribution() const
@@ -206,11 +222,25 @@ struct vtkSpectralWatermarkAlgorithm::GatheredInputs
     vtkMTimeType time = 0;
     bool valid = false;
     vtkSmartPointer<vtkPolyData> whole; // rank 0: the input the filter was given
-    bool merged = false;                // rank 0: whether `whole` was put together from pieces
+    vtkMTimeType wholeTime = 0;
+    bool merged = false; // rank 0: whether `whole` was put together from pieces
     SpreadInput spread;
   };
   std::vector<Last> last;
 };
+
+//------------------------------------------------------------------------------
+void vtkSpectralWatermarkAlgorithm::SetController(vtkMultiProcessController* controller)
+{
+  if (controller == this->Controller)
+  {
+    return;
+  }
+  vtkSetObjectBodyMacro(Controller, vtkMultiProcessController, controller);
+  // What was gathered and sent belongs to the old processes.
+  *this->Shared = SharedInputs{};
+  *this->Gathered = GatheredInputs{};
+}
 
 //------------------------------------------------------------------------------
 void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t index,
@@ -224,7 +254,9 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
   vtkDataObject* piece = info->Get(vtkDataObject::DATA_OBJECT());
   // When no rank's piece changed, rank 0 gives the filter the same object as last time, so
   // that its caches (the extraction's spectra) hit for a spread input too, and nothing is sent.
-  const int same = last.valid && last.piece == piece && piece && last.time == piece->GetMTime();
+  // The merged mesh counts too: it shares arrays with outputs that stay whole on rank 0.
+  const int same = last.valid && last.piece == piece && piece && last.time == piece->GetMTime() &&
+    (!last.whole || last.whole->GetMTime() == last.wholeTime);
   int everySame = 0;
   controller->AllReduce(&same, &everySame, 1, vtkCommunicator::MIN_OP);
   if (!everySame)
@@ -232,23 +264,23 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
     last = GatheredInputs::Last{};
     last.piece = piece;
     last.time = piece ? piece->GetMTime() : 0;
-    last.valid = true;
     // Rank 0 keeps its own piece as it is: Gather would marshal and unmarshal a copy of it,
     // the whole mesh in the usual case, and the copy would defeat the filters' caches.
     vtkNew<vtkPolyData> nothing;
     std::vector<vtkSmartPointer<vtkDataObject>> pieces;
-    controller->Gather(root ? nothing.Get() : piece, pieces, 0);
-    if (!root || !unmerged.empty())
-    {
-      return;
-    }
-    pieces[0] = piece;
     try
     {
-      last.whole = wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged, last.merged);
-      if (last.merged)
+      controller->Gather(root ? nothing.Get() : piece, pieces, 0);
+      if (root && unmerged.empty())
       {
-        last.spread = SpreadInput{ std::move(pieces), last.whole };
+        pieces[0] = piece;
+        last.whole = wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged, last.merged);
+        last.wholeTime = last.whole ? last.whole->GetMTime() : 0;
+        for (size_t r = 0; last.merged && r < pieces.size(); ++r)
+        {
+          last.spread.pieces.push_back(skeletonOf(pieces[r]));
+        }
+        last.spread.whole = last.whole;
       }
     }
     catch (const std::bad_alloc&)
@@ -259,7 +291,9 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
     {
       unmerged = e.what();
     }
-    last.valid = unmerged.empty();
+    // Good for reuse once this rank's piece went to rank 0, and on rank 0 once the input is
+    // whole; the reduction above makes every rank gather again when one entry is not.
+    last.valid = !root || unmerged.empty();
   }
   if (root && last.valid)
   {
@@ -283,6 +317,8 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   // match; the pipeline runs this request on all ranks together. Nothing below throws past
   // here, so no rank leaves the others waiting.
   const bool root = controller->GetLocalProcessId() == 0;
+  // The ranks' errors are reported once, by rank 0, with the ranks that gave them.
+  this->CollectingErrors = true;
   // The inputs as the pipeline gave them, by information object (two ports can share one).
   std::map<vtkInformation*, vtkSmartPointer<vtkDataObject>> originals;
   std::vector<vtkInformation*> gathered;         // the inputs in port order, each once
@@ -332,6 +368,7 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   // Every rank ends the request as rank 0 did, so that the pipeline stays in step: a rank whose
   // filter failed would skip the next filter's collective calls.
   controller->Broadcast(&result, 1, 0);
+  this->ReportCollectedErrors();
   if (result)
   {
     this->ScatterOutputs(inputVector, outputVector, spread);
@@ -378,6 +415,17 @@ void vtkSpectralWatermarkAlgorithm::ScatterOutputs(vtkInformationVector** inputV
         {
           shares.clear();
           why = "there is not enough memory to split it";
+        }
+        catch (const std::exception& e)
+        {
+          shares.clear();
+          why = e.what();
+        }
+        if (!shares.empty() &&
+          shares.size() != static_cast<size_t>(controller->GetNumberOfProcesses()))
+        {
+          shares.clear();
+          why = "its input was split over another number of MPI ranks";
         }
       }
     }
@@ -514,6 +562,12 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessLocally(
   {
     return this->FinishAborted(outputVector);
   }
+  catch (const swm::OtherProcessStopped& e)
+  {
+    emptyOutputs(this, outputVector);
+    // The rank that stopped first says why (ReportCollectedErrors()).
+    return this->CollectingErrors ? 0 : this->Fail(e.what());
+  }
   catch (const std::bad_alloc&)
   {
     emptyOutputs(this, outputVector);
@@ -537,8 +591,64 @@ void vtkSpectralWatermarkAlgorithm::BroadcastFromRankZero(std::string& text)
 //------------------------------------------------------------------------------
 int vtkSpectralWatermarkAlgorithm::Fail(const std::string& why)
 {
+  if (this->CollectingErrors)
+  {
+    this->CollectedError = this->CollectedError.empty() ? why : this->CollectedError;
+    return 0;
+  }
   vtkErrorMacro("Cannot " << this->Action << ": " << why << ".");
   return 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSpectralWatermarkAlgorithm::ReportCollectedErrors()
+{
+  vtkMultiProcessController* controller = this->Controller;
+  const int ranks = controller->GetNumberOfProcesses();
+  const bool root = controller->GetLocalProcessId() == 0;
+  this->CollectingErrors = false;
+  const std::string mine = std::move(this->CollectedError);
+  this->CollectedError.clear();
+  const int length = static_cast<int>(mine.size());
+  std::vector<int> lengths(static_cast<size_t>(ranks), 0);
+  controller->Gather(&length, lengths.data(), 1, 0);
+  std::vector<vtkIdType> counts(lengths.begin(), lengths.end());
+  std::vector<vtkIdType> offsets(static_cast<size_t>(ranks), 0);
+  for (size_t r = 1; r < offsets.size(); ++r)
+  {
+    offsets[r] = offsets[r - 1] + counts[r - 1];
+  }
+  std::string all(root ? static_cast<size_t>(offsets.back() + counts.back()) : 0, '\0');
+  controller->GatherV(mine.data(), &all[0], length, counts.data(), offsets.data(), 0);
+  if (!root)
+  {
+    return;
+  }
+  // Each distinct reason once, with the ranks that gave it when they do not all agree.
+  std::map<std::string, std::vector<int>> ranksOf;
+  for (int r = 0; r < ranks; ++r)
+  {
+    if (counts[static_cast<size_t>(r)] > 0)
+    {
+      ranksOf[all.substr(static_cast<size_t>(offsets[static_cast<size_t>(r)]),
+                static_cast<size_t>(counts[static_cast<size_t>(r)]))]
+        .push_back(r);
+    }
+  }
+  for (const auto& [why, where] : ranksOf)
+  {
+    std::string which;
+    if (ranksOf.size() > 1 || static_cast<int>(where.size()) < ranks)
+    {
+      which = where.size() == 1 ? " (MPI rank " : " (MPI ranks ";
+      for (size_t k = 0; k < where.size(); ++k)
+      {
+        which += (k > 0 ? ", " : "") + std::to_string(where[k]);
+      }
+      which += ")";
+    }
+    vtkErrorMacro("Cannot " << this->Action << ": " << why << which << ".");
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -215,8 +215,14 @@ private:
   vtkTypeBool ProcessShared(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector, const std::vector<vtkInformation*>& inputs);
 
+  /// After a gathered request: the reasons every rank gave Fail(), reported once by rank 0,
+  /// each with the ranks that gave it unless all did. Collective.
+  void ReportCollectedErrors();
   std::string Action;
   std::string AbortedWork;
+  /// While a gathered request runs, Fail() keeps its reason here for ReportCollectedErrors().
+  bool CollectingErrors = false;
+  std::string CollectedError;
   struct SharedInputs;
   /// What ProcessShared() sent or received last, per input, so unchanged inputs are not sent.
   std::unique_ptr<SharedInputs> Shared;

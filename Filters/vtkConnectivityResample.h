@@ -74,13 +74,13 @@ protected:
   ~vtkConnectivityResample() override = default;
 
   /**
-   * Casts the reference's normal rays onto the suspect (see the class description).
-   */
-  /**
    * The output keeps the reference's points and polygons (input port 0).
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Casts the reference's normal rays onto the suspect (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

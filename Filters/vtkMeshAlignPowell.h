@@ -188,13 +188,13 @@ protected:
   ~vtkMeshAlignPowell() override;
 
   /**
-   * Aligns the suspect to the reference (see the class description).
-   */
-  /**
    * The output is the suspect (input port 0), moved.
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Aligns the suspect to the reference (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

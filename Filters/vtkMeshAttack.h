@@ -240,14 +240,14 @@ protected:
   ~vtkMeshAttack() override = default;
 
   /**
-   * Applies AttackType (see the class description).
-   */
-  /**
    * The attacks that move points (noise, smoothing, quantization, similarity) keep the
    * input's points and polygons; the others make new cells.
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Applies AttackType (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -85,13 +85,13 @@ protected:
    */
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   /**
-   * Measures the distorted mesh against the reference (see the class description).
-   */
-  /**
    * Output port 0 is the distorted mesh (input port 1) with arrays added.
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Measures the distorted mesh against the reference (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -161,14 +161,14 @@ protected:
   ~vtkSpectralWatermarkEmbed() override;
 
   /**
-   * Embeds Message with Key in every patch (see the class description).
-   */
-  /**
    * Both outputs keep the input's points and polygons: the watermarked mesh (its points
    * moved) and the reference.
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Embeds Message with Key in every patch (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

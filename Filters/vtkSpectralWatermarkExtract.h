@@ -179,13 +179,13 @@ protected:
    */
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   /**
-   * Reads the suspect's watermark against the reference (see the class description).
-   */
-  /**
    * Output port 0 is the suspect (input port 1) with `WatermarkResidual`.
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Reads the suspect's watermark against the reference (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -104,13 +104,13 @@ protected:
   ~vtkWatermarkPatchFilter() override;
 
   /**
-   * Lays out and grows the patches (see the class description).
-   */
-  /**
    * The output is the input with the patch arrays added.
    */
   int GetInputPortKeptByOutput(int outputPort) override;
 
+  /**
+   * Lays out and grows the patches (see the class description).
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

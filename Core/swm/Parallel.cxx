@@ -219,7 +219,7 @@ std::vector<std::vector<char>> exchange(
   {
     if (outcomeOf(theirs) == Outcome::Ended)
     {
-      throw Error("another process stopped before this step (it says why)");
+      throw OtherProcessStopped();
     }
   }
   return all;

@@ -11,6 +11,17 @@
 namespace swm
 {
 
+/// Thrown on a process that meets, in a collective step, the end of a run that another process
+/// left first: the reason is the other process's, which reports it.
+class OtherProcessStopped : public Error
+{
+public:
+  OtherProcessStopped()
+    : Error("another process stopped before this step (it says why)")
+  {
+  }
+};
+
 /**
  * The processes that share a loop's indices (MPI ranks, for one), as one of them sees them.
  * The core knows no MPI; the VTK layer implements this with vtkMultiProcessController.

@@ -11,6 +11,8 @@
 #include "vtkSpectralWatermarkExtract.h"
 #include "vtkWatermarkPatchFilter.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -32,6 +34,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <string>
 
 namespace
 {
@@ -94,18 +97,35 @@ vtkSmartPointer<vtkPolyData> patchedSphere(int theta, int phi, int patchSize, bo
   return patches->GetOutput();
 }
 
-/// Each point's coordinates under its global id, for a piece of a numbered mesh.
-std::map<vtkIdType, std::vector<double>> coordinatesByGlobalId(vtkPolyData* mesh)
+/// Each point's coordinates, or its tuple of the point array `name`, under its global id.
+std::map<vtkIdType, std::vector<double>> byGlobalId(vtkPolyData* mesh, const char* name = nullptr)
 {
   std::map<vtkIdType, std::vector<double>> byId;
   vtkDataArray* ids = mesh->GetPointData()->GetGlobalIds();
-  for (vtkIdType i = 0; ids && i < mesh->GetNumberOfPoints(); ++i)
+  vtkDataArray* values = name ? mesh->GetPointData()->GetArray(name) : mesh->GetPoints()->GetData();
+  for (vtkIdType i = 0; ids && values && i < mesh->GetNumberOfPoints(); ++i)
   {
-    double p[3];
-    mesh->GetPoint(i, p);
-    byId[static_cast<vtkIdType>(ids->GetTuple1(i))] = { p[0], p[1], p[2] };
+    std::vector<double> tuple(static_cast<size_t>(values->GetNumberOfComponents()));
+    values->GetTuple(i, tuple.data());
+    byId[static_cast<vtkIdType>(ids->GetTuple1(i))] = tuple;
   }
   return byId;
+}
+
+/// `whole`'s entries at the ids `part` has (none for an id `whole` lacks).
+std::map<vtkIdType, std::vector<double>> at(const std::map<vtkIdType, std::vector<double>>& whole,
+  const std::map<vtkIdType, std::vector<double>>& part)
+{
+  std::map<vtkIdType, std::vector<double>> entries;
+  for (const auto& entry : part)
+  {
+    const auto found = whole.find(entry.first);
+    if (found != whole.end())
+    {
+      entries.insert(*found);
+    }
+  }
+  return entries;
 }
 
 /// This rank's piece of `whole`: rank 0 the first half of the cells, with ghost copies of two
@@ -123,11 +143,13 @@ public:
   vtkTypeMacro(vtkInputRecorder, vtkSpectralWatermarkAlgorithm);
   const vtkPolyData* LastInput = nullptr;
   vtkMTimeType LastInputTime = 0;
+  vtkIdType LastSecondInputPoints = -1; // the optional second input's points
 
 protected:
   vtkInputRecorder()
     : vtkSpectralWatermarkAlgorithm("record", "Recording")
   {
+    this->SetNumberOfInputPorts(2);
   }
   int GetInputPortKeptByOutput(int outputPort) override { return outputPort == 0 ? 0 : -1; }
   int RequestData(vtkInformation*, vtkInformationVector** inputVector,
@@ -136,6 +158,8 @@ protected:
     vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
     this->LastInput = input;
     this->LastInputTime = input->GetMTime();
+    vtkPolyData* second = vtkPolyData::GetData(inputVector[1], 0);
+    this->LastSecondInputPoints = second ? second->GetNumberOfPoints() : -1;
     vtkPolyData::GetData(outputVector, 0)->ShallowCopy(input);
     return 1;
   }
@@ -244,29 +268,31 @@ TEST(ControllerDistribution, ASpreadInputsOutputsGoBackInItsPiecesWithTheSerialR
   const Pipeline shared(piece, ranks());
 
   // Each rank holds its own piece of each output, points and cells as its input piece has them,
-  // with the serial result's coordinates at their global ids.
-  const auto expectedPublished = coordinatesByGlobalId(serial.embed->GetOutput(0));
-  for (int port = 0; port < 2; ++port)
+  // with the serial result's coordinates, residuals and field data at their global ids.
+  const std::pair<vtkPolyData*, vtkPolyData*> outputs[] = {
+    { shared.embed->GetOutput(0), serial.embed->GetOutput(0) },
+    { shared.embed->GetOutput(1), serial.embed->GetOutput(1) },
+    { shared.extract->GetOutput(0), serial.extract->GetOutput(0) },
+  };
+  for (const auto& [mine, expected] : outputs)
   {
-    vtkPolyData* output = shared.embed->GetOutput(port);
-    EXPECT_EQ(output->GetNumberOfPoints(), piece->GetNumberOfPoints()) << port;
-    EXPECT_EQ(output->GetNumberOfCells(), piece->GetNumberOfCells()) << port;
-    const auto expected = coordinatesByGlobalId(serial.embed->GetOutput(port));
-    for (const auto& [id, xyz] : coordinatesByGlobalId(output))
-    {
-      ASSERT_EQ(xyz, expected.at(id)) << "port " << port << ", global id " << id;
-    }
+    EXPECT_EQ(mine->GetNumberOfPoints(), piece->GetNumberOfPoints());
+    EXPECT_EQ(mine->GetNumberOfCells(), piece->GetNumberOfCells());
+    const auto coordinates = byGlobalId(mine);
+    EXPECT_EQ(coordinates.size(), byGlobalId(piece).size());
+    EXPECT_TRUE(coordinates == at(byGlobalId(expected), coordinates));
   }
   vtkPolyData* residual = shared.extract->GetOutput(0);
-  EXPECT_EQ(residual->GetNumberOfPoints(), piece->GetNumberOfPoints());
-  ASSERT_NE(residual->GetPointData()->GetArray("WatermarkResidual"), nullptr);
-  if (ranks()->GetLocalProcessId() == 0)
+  const auto residuals = byGlobalId(residual, "WatermarkResidual");
+  EXPECT_EQ(residuals.size(), byGlobalId(piece).size());
+  EXPECT_TRUE(
+    residuals == at(byGlobalId(serial.extract->GetOutput(0), "WatermarkResidual"), residuals));
+  vtkFieldData* read = residual->GetFieldData();
+  vtkFieldData* expected = serial.extract->GetOutput(0)->GetFieldData();
+  for (const char* name : { "BitErrors", "DetectionScore" })
   {
-    vtkFieldData* read = shared.extract->GetOutput(0)->GetFieldData();
-    ASSERT_NE(read->GetArray("BitErrors"), nullptr);
-    EXPECT_EQ(read->GetArray("BitErrors")->GetTuple1(0), 0);
-    EXPECT_EQ(read->GetArray("DetectionScore")->GetTuple1(0),
-      serial.extract->GetOutput(0)->GetFieldData()->GetArray("DetectionScore")->GetTuple1(0));
+    ASSERT_NE(read->GetArray(name), nullptr) << name;
+    EXPECT_EQ(read->GetArray(name)->GetTuple1(0), expected->GetArray(name)->GetTuple1(0)) << name;
   }
 }
 
@@ -315,13 +341,41 @@ TEST(ControllerDistribution, ASpreadInputIsNotGatheredAgainWhileNoPieceChanges)
   recorder->Modified();
   recorder->Update();
   EXPECT_EQ(recorder->GetOutput()->GetNumberOfPoints(), piece->GetNumberOfPoints());
-  EXPECT_EQ(coordinatesByGlobalId(recorder->GetOutput()), coordinatesByGlobalId(piece));
+  EXPECT_EQ(byGlobalId(recorder->GetOutput()), byGlobalId(piece));
   if (ranks()->GetLocalProcessId() == 0)
   {
     EXPECT_NE(first, piece.Get()); // merged from both ranks' pieces
     EXPECT_EQ(again, first);
     EXPECT_EQ(againTime, firstTime);
     EXPECT_NE(recorder->LastInputTime, firstTime);
+  }
+}
+
+TEST(ControllerDistribution, AFailedGatherLeavesNothingToReuse)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(13);
+  sphere->Update();
+  const auto whole = swmtest::numbered(sphere->GetOutput());
+  const auto piece = pieceOfThisRank(whole);
+  // The first input's pieces have no global ids, so the first request fails before the
+  // second input, spread with its ids, is put together.
+  auto bare = vtkSmartPointer<vtkPolyData>::New();
+  bare->DeepCopy(piece);
+  bare->GetPointData()->SetGlobalIds(nullptr);
+  vtkNew<vtkInputRecorder> recorder;
+  recorder->SetController(ranks());
+  recorder->SetInputData(0, bare);
+  recorder->SetInputData(1, piece);
+  EXPECT_EQ(recorder->GetExecutive()->Update(), 0);
+  // With the first input mended and the second unchanged on every rank, the second must still
+  // be put together: rank 0 gets the whole of it, not its own piece.
+  recorder->SetInputData(0, piece);
+  EXPECT_EQ(recorder->GetExecutive()->Update(), 1);
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    EXPECT_EQ(recorder->LastSecondInputPoints, whole->GetNumberOfPoints());
   }
 }
 
@@ -337,9 +391,15 @@ TEST(ControllerDistribution, RankZerosKeyFileServesEveryRankAndAFailureOnOneRank
   }
   ranks()->Barrier();
   vtkNew<vtkPolyData> nothing;
+  std::string errors; // what the filter reported on this rank
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback([](vtkObject*, unsigned long, void* text, void* message)
+    { *static_cast<std::string*>(text) += static_cast<const char*>(message) + std::string("\n"); });
   const auto embedded = [&](const char* file, const char* message)
   {
     auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
+    embed->AddObserver(vtkCommand::ErrorEvent, onError);
     embed->SetController(ranks());
     embed->SetInputData(root ? patched.Get() : nothing.Get());
     embed->SetKeyFile(file);
@@ -357,9 +417,22 @@ TEST(ControllerDistribution, RankZerosKeyFileServesEveryRankAndAFailureOnOneRank
   }
   // A message only rank 1 cannot read fails it before the shared patches; rank 0 must not wait
   // for it there, and fails too.
+  errors.clear();
   const auto failed = embedded(keyFile.c_str(), root ? "0xc0ffee" : "not a message");
   EXPECT_EQ(failed.first, 0);
   EXPECT_TRUE(failed.second.empty());
+  // Rank 0 reports the reason once, with the rank that gave it; rank 1 reports nothing.
+  if (root)
+  {
+    const std::string why = "Cannot embed: the message 'not a message' must be 0x followed by "
+                            "hexadecimal digits or 0b followed by bits (MPI rank 1).";
+    EXPECT_NE(errors.find(why), std::string::npos) << errors;
+    EXPECT_EQ(errors.find("Cannot"), errors.rfind("Cannot")) << errors; // once
+  }
+  else
+  {
+    EXPECT_EQ(errors, "");
+  }
   ranks()->Barrier();
   if (root)
   {
