@@ -10,10 +10,13 @@
 #include "swm/Types.h"
 
 #include "vtkCommunicator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationKey.h"
+#include "vtkInformationKeyLookup.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
@@ -204,12 +207,79 @@ bool vtkSpectralWatermarkAlgorithm::ReportProgress(double fraction)
 vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()) && this->Controller &&
-    this->Controller->GetNumberOfProcesses() > 1)
+  this->FollowCompositeInput(request, inputVector, outputVector);
+  const bool severalRanks = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()) && severalRanks)
   {
+    if (this->CompositeInput.inputIsComposite)
+    {
+      // Refused on each rank alone, with no collective call: ranks that hold different blocks
+      // would otherwise wait on each other.
+      this->CompositeInput.inBlock = false;
+      if (!this->CompositeInput.refusalReported && this->Controller->GetLocalProcessId() == 0)
+      {
+        this->Fail("on several MPI ranks each input must be a polygon mesh, not composite data "
+                   "(multiblock): ParaView runs the filter once per block, and ranks that hold "
+                   "different blocks would wait on each other; use Merge Blocks and Extract "
+                   "Surface first");
+      }
+      this->CompositeInput.refusalReported = true;
+      emptyOutputs(this, outputVector);
+      return 0;
+    }
     return this->ProcessGathered(request, inputVector, outputVector);
   }
-  return this->ProcessLocally(request, inputVector, outputVector);
+  const vtkTypeBool result = this->ProcessLocally(request, inputVector, outputVector);
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    this->CompositeInput.inBlock = false;
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+void vtkSpectralWatermarkAlgorithm::FollowCompositeInput(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // vtkCompositeDataPipeline runs a filter like this one once per block of a composite input.
+  // The requests of one block show the block, not the composite data; they start with a
+  // REQUEST_DATA_OBJECT whose output information carries SUPPRESS_RESET_PI (a protected key,
+  // looked up by name). The requests around the blocks show the composite input itself.
+  bool composite = false;
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int c = 0; inputVector[port] && c < inputVector[port]->GetNumberOfInformationObjects();
+         ++c)
+    {
+      composite = composite ||
+        vtkCompositeDataSet::SafeDownCast(
+          inputVector[port]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()));
+    }
+  }
+  CompositeInputState& state = this->CompositeInput;
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    static vtkInformationKey* const blockKey =
+      vtkInformationKeyLookup::Find("SUPPRESS_RESET_PI", "vtkCompositeDataPipeline");
+    vtkInformation* output = outputVector->GetNumberOfInformationObjects() > 0
+      ? outputVector->GetInformationObject(0)
+      : nullptr;
+    state.inBlock = blockKey && output && output->Has(blockKey);
+  }
+  if (composite)
+  {
+    if (!state.inputIsComposite || request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+    {
+      state.refusalReported = false; // a new run over the blocks
+    }
+    state.inputIsComposite = true;
+  }
+  else if (!state.inBlock &&
+    (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()) ||
+      request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION())))
+  {
+    state.inputIsComposite = false; // a polygon mesh, outside any loop over blocks
+  }
 }
 
 //------------------------------------------------------------------------------

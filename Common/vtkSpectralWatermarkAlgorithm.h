@@ -38,8 +38,10 @@
  *   points and polygons one for one (GetInputPortKeptByOutput()) goes back to the ranks as the
  *   input came: each rank gets its own piece of it, ghost cells included, so that ParaView's
  *   filters and rendering downstream stay parallel. Other outputs (a simplified mesh, a table)
- *   stay whole on rank 0. While no rank's piece changes, rank 0 gives the filter the mesh it put
- *   together last time, and nothing is sent, so caches keyed on the input hit.
+ *   stay whole on rank 0. Composite inputs (multiblock) are refused on several ranks, by each
+ *   rank alone: the pipeline runs the filter once per block, and ranks that hold different
+ *   blocks would wait on each other. While no rank's piece changes, rank 0 gives the filter the
+ * mesh it put together last time, and nothing is sent, so caches keyed on the input hit.
  *
  * @sa vtkMessageCollector vtkSpectralWatermarkKeyedAlgorithm
  */
@@ -200,6 +202,18 @@ private:
   vtkTypeBool ProcessGathered(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
 
+  /// Whether the pipeline runs this filter over the blocks of a composite input, for the
+  /// refusal of such inputs on several MPI ranks.
+  struct CompositeInputState
+  {
+    bool inputIsComposite = false;
+    bool inBlock = false;         // between a block's REQUEST_DATA_OBJECT and its REQUEST_DATA
+    bool refusalReported = false; // once per run over the blocks
+  };
+  CompositeInputState CompositeInput;
+  /// Follows the requests to tell a run over a composite input's blocks (see the .cxx).
+  void FollowCompositeInput(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
   struct SpreadInput;
   struct GatheredInputs;
   /// Gathers one input (the `index`th of the request) onto rank 0 and gives rank 0's filter the

@@ -13,12 +13,14 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMPIController.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -376,6 +378,48 @@ TEST(ControllerDistribution, AFailedGatherLeavesNothingToReuse)
   if (ranks()->GetLocalProcessId() == 0)
   {
     EXPECT_EQ(recorder->LastSecondInputPoints, whole->GetNumberOfPoints());
+  }
+}
+
+TEST(ControllerDistribution, CompositeInputsAreRefusedOnEachRankAloneAndAMeshAfterwardsRuns)
+{
+  // A different block on each rank: run per block, the ranks would wait on each other.
+  const auto mesh = patchedSphere(24, 13, 100);
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(2);
+  blocks->SetBlock(static_cast<unsigned int>(ranks()->GetLocalProcessId()), mesh);
+  vtkNew<vtkWatermarkPatchFilter> patches;
+  patches->SetController(ranks());
+  patches->SetPatchSize(100);
+  patches->SetInputData(blocks);
+  std::string errors;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback([](vtkObject*, unsigned long, void* text, void* message)
+    { *static_cast<std::string*>(text) += static_cast<const char*>(message); });
+  patches->AddObserver(vtkCommand::ErrorEvent, onError);
+  // The composite pipeline reports no failure of a block; the blocks come out empty.
+  patches->Update();
+  auto* refused = vtkCompositeDataSet::SafeDownCast(patches->GetOutputDataObject(0));
+  ASSERT_NE(refused, nullptr);
+  EXPECT_EQ(refused->GetNumberOfPoints(), 0);
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    EXPECT_NE(errors.find("not composite data"), std::string::npos) << errors;
+    EXPECT_EQ(errors.find("Cannot"), errors.rfind("Cannot")) << errors; // once, not per block
+  }
+  else
+  {
+    EXPECT_EQ(errors, "");
+  }
+  // The same filter given a polygon mesh works again, on every rank together.
+  vtkNew<vtkPolyData> nothing;
+  patches->SetInputData(ranks()->GetLocalProcessId() == 0 ? mesh.Get() : nothing.Get());
+  EXPECT_EQ(patches->GetExecutive()->Update(), 1);
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    EXPECT_EQ(vtkPolyData::SafeDownCast(patches->GetOutputDataObject(0))->GetNumberOfPoints(),
+      mesh->GetNumberOfPoints());
   }
 }
 

@@ -3,7 +3,8 @@
 """The whole pipeline in pvbatch on two MPI ranks, with the mesh and the suspect spread over them
 by RedistributeDataSet (after Generate Global Ids), gives the serial run's results bit for bit:
 patches, embed, noise, alignment, resampling and extraction; and every output that keeps a
-spread input's points comes back spread in that input's pieces.
+spread input's points comes back spread in that input's pieces; and multiblock data, which
+runs per block on one rank, is refused on two without a hang.
 
     python3 TestDistributedPipeline.py PVBATCH MPIEXEC PLUGIN MESH
 runs the serial pvbatch and `MPIEXEC -n 2 pvbatch` on this same file (as its worker) and
@@ -103,6 +104,17 @@ def worker(plugin, mesh_path, out_path):
     extract = pvs.SpectralWatermarkExtract(Reference=pvs.OutputPort(embed, 1), Suspect=resampled,
                                        Key="mpi key", ExpectedMessage="0xc0ffee")
     extract.UpdatePipeline()
+    # Composite data: per block on one rank; refused on several, where ranks holding different
+    # blocks would wait on each other; and the same filter on the merged surface runs again.
+    blocks = pvs.GroupDatasets(Input=[reader])
+    per_block = pvs.WatermarkPatches(Input=blocks, PatchSize=1000)
+    per_block.UpdatePipeline()
+    blocks_points = per_block.GetDataInformation().GetNumberOfPoints()
+    check(blocks_points == (0 if ranks > 1 else reader.GetDataInformation().GetNumberOfPoints()),
+          "patches of a multiblock input on %d ranks: %d points" % (ranks, blocks_points))
+    per_block.Input = pvs.ExtractSurface(Input=pvs.MergeBlocks(Input=blocks))
+    per_block.UpdatePipeline()
+    check(per_block.GetDataInformation().GetNumberOfPoints() > 0, "the merged blocks failed")
     result = {
         "ranks": ranks,
         "patch ids": values_of(patches, "PatchId", "patches"),
