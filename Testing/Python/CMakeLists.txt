@@ -77,6 +77,14 @@ if (SWM_BUILD_PARAVIEW_PLUGIN)
         "${SWM_PVBATCH}" "${MPIEXEC_EXECUTABLE}" "$<TARGET_FILE:SpectralWatermark>"
         "${SWM_DATA_DIR}/bunny_libigl_3485v.off")
     set_tests_properties(mpi.pvbatch-redistributed PROPERTIES LABELS "mpi;paraview" TIMEOUT 900)
+    # The same at the size of the paper's horse, which is not bundled (Data/SOURCES.md): the
+    # 34,835-vertex bunny.
+    add_test(NAME mpi.pvbatch-redistributed-34835v
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPipeline.py"
+        "${SWM_PVBATCH}" "${MPIEXEC_EXECUTABLE}" "$<TARGET_FILE:SpectralWatermark>"
+        "${SWM_DATA_DIR}/bunny_closed_34835v.off")
+    set_tests_properties(mpi.pvbatch-redistributed-34835v PROPERTIES
+      LABELS "mpi;paraview" TIMEOUT 900)
     # The README's pvbatch example on one rank and on two: the same files, read back.
     add_test(NAME mpi.example-pvbatch
       COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPvbatchExample.py"
