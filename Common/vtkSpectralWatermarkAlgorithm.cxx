@@ -9,6 +9,7 @@
 #include "swm/Parallel.h"
 #include "swm/Types.h"
 
+#include "vtkCharArray.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
@@ -85,6 +86,79 @@ vtkSmartPointer<vtkPolyData> wholeInput(const std::vector<vtkSmartPointer<vtkDat
   }
   merged = true;
   return whole;
+}
+
+/**
+ * Every rank's piece of one input onto rank 0, by rank; rank 0's own is left out (it keeps it as
+ * it is). Each rank packs its piece before anything is sent, and every rank learns whether all
+ * could, and whether rank 0 can take them all, so that a rank short of memory ends the gather
+ * on every rank instead of leaving the others waiting. False, with `why`, when a piece could not
+ * be sent or received.
+ */
+bool gatherPieces(vtkMultiProcessController* controller, vtkDataObject* piece,
+  std::vector<vtkSmartPointer<vtkDataObject>>& pieces, std::string& why)
+{
+  const bool root = controller->GetLocalProcessId() == 0;
+  const auto ranks = static_cast<size_t>(controller->GetNumberOfProcesses());
+  vtkNew<vtkCharArray> packed;
+  int packedHere = 1;
+  try
+  {
+    packedHere = root || !piece || vtkCommunicator::MarshalDataObject(piece, packed);
+  }
+  catch (...)
+  {
+    packedHere = 0;
+  }
+  int packedEverywhere = 0;
+  controller->AllReduce(&packedHere, &packedEverywhere, 1, vtkCommunicator::MIN_OP);
+  if (!packedEverywhere)
+  {
+    why = "an MPI rank could not pack its piece of an input for rank 0 (its memory?)";
+    return false;
+  }
+  const vtkIdType length = packed->GetNumberOfValues();
+  std::vector<vtkIdType> lengths(ranks, 0);
+  controller->Gather(&length, lengths.data(), 1, 0);
+  std::vector<vtkIdType> offsets(ranks, 0);
+  for (size_t r = 1; r < ranks; ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  std::vector<char> all;
+  int received = 1;
+  try
+  {
+    all.resize(root ? static_cast<size_t>(offsets.back() + lengths.back()) : 0);
+  }
+  catch (...)
+  {
+    received = 0;
+  }
+  controller->Broadcast(&received, 1, 0);
+  if (!received)
+  {
+    why = "there is not enough memory to gather the inputs onto one MPI rank";
+    return false;
+  }
+  controller->GatherV(packed->GetPointer(0), all.data(), length, lengths.data(), offsets.data(), 0);
+  pieces.assign(root ? ranks : 0, nullptr);
+  for (size_t r = 1; r < pieces.size(); ++r)
+  {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    if (lengths[r] > 0)
+    {
+      vtkNew<vtkCharArray> bytes;
+      bytes->SetArray(all.data() + offsets[r], lengths[r], 1); // not bytes' to free
+      if (!vtkCommunicator::UnMarshalDataObject(bytes, mesh))
+      {
+        why = "MPI rank " + std::to_string(r) + " holds an input that is not a polygon mesh";
+        return false;
+      }
+    }
+    pieces[r] = mesh;
+  }
+  return true;
 }
 
 /// What ScatterOutputs() needs of a piece, kept between requests in place of the piece itself.
@@ -214,16 +288,8 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessRequest(
     if (this->CompositeInput.inputIsComposite)
     {
       // Refused on each rank alone, with no collective call: ranks that hold different blocks
-      // would otherwise wait on each other.
+      // would otherwise wait on each other. FollowCompositeInput() said why.
       this->CompositeInput.inBlock = false;
-      if (!this->CompositeInput.refusalReported && this->Controller->GetLocalProcessId() == 0)
-      {
-        this->Fail("on several MPI ranks each input must be a polygon mesh, not composite data "
-                   "(multiblock): ParaView runs the filter once per block, and ranks that hold "
-                   "different blocks would wait on each other; use Merge Blocks and Extract "
-                   "Surface first");
-      }
-      this->CompositeInput.refusalReported = true;
       emptyOutputs(this, outputVector);
       return 0;
     }
@@ -268,9 +334,15 @@ void vtkSpectralWatermarkAlgorithm::FollowCompositeInput(
   }
   if (composite)
   {
-    if (!state.inputIsComposite || request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+    // Said once per run over the blocks, where every rank passes whatever blocks it holds.
+    const bool severalRanks = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+    if (severalRanks && request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()) &&
+      this->Controller->GetLocalProcessId() == 0)
     {
-      state.refusalReported = false; // a new run over the blocks
+      this->Fail("on several MPI ranks each input must be a polygon mesh, not composite data "
+                 "(multiblock): ParaView runs the filter once per block, and ranks that hold "
+                 "different blocks would wait on each other; use Merge Blocks and Extract "
+                 "Surface first");
     }
     state.inputIsComposite = true;
   }
@@ -334,13 +406,17 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
     last = GatheredInputs::Last{};
     last.piece = piece;
     last.time = piece ? piece->GetMTime() : 0;
-    // Rank 0 keeps its own piece as it is: Gather would marshal and unmarshal a copy of it,
-    // the whole mesh in the usual case, and the copy would defeat the filters' caches.
-    vtkNew<vtkPolyData> nothing;
+    // Rank 0 keeps its own piece as it is: a copy of it, the whole mesh in the usual case,
+    // would defeat the filters' caches.
     std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+    std::string why;
+    const bool sent = gatherPieces(controller, piece, pieces, why);
+    if (!sent && unmerged.empty())
+    {
+      unmerged = why;
+    }
     try
     {
-      controller->Gather(root ? nothing.Get() : piece, pieces, 0);
       if (root && unmerged.empty())
       {
         pieces[0] = piece;
@@ -363,7 +439,7 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
     }
     // Good for reuse once this rank's piece went to rank 0, and on rank 0 once the input is
     // whole; the reduction above makes every rank gather again when one entry is not.
-    last.valid = !root || unmerged.empty();
+    last.valid = sent && (!root || unmerged.empty());
   }
   if (root && last.valid)
   {
@@ -387,8 +463,14 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
   // match; the pipeline runs this request on all ranks together. Nothing below throws past
   // here, so no rank leaves the others waiting.
   const bool root = controller->GetLocalProcessId() == 0;
-  // The ranks' errors are reported once, by rank 0, with the ranks that gave them.
+  // The ranks' errors are reported once, by rank 0, with the ranks that gave them; collecting
+  // ends with this request however it ends.
   this->CollectingErrors = true;
+  struct EndCollecting
+  {
+    vtkSpectralWatermarkAlgorithm* filter;
+    ~EndCollecting() { filter->CollectingErrors = false; }
+  } endCollecting{ this };
   // The inputs as the pipeline gave them, by information object (two ports can share one).
   std::map<vtkInformation*, vtkSmartPointer<vtkDataObject>> originals;
   std::vector<vtkInformation*> gathered;         // the inputs in port order, each once
@@ -435,19 +517,20 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessGathered(
       info->Set(vtkDataObject::DATA_OBJECT(), original);
     }
   }
-  // Every rank ends the request as rank 0 did, so that the pipeline stays in step: a rank whose
-  // filter failed would skip the next filter's collective calls.
-  controller->Broadcast(&result, 1, 0);
+  // Every rank ends the request alike, failed where any rank failed, so that the pipeline stays
+  // in step: a rank whose filter failed would skip the next filter's collective calls.
+  int everyResult = 0;
+  controller->AllReduce(&result, &everyResult, 1, vtkCommunicator::MIN_OP);
   this->ReportCollectedErrors();
-  if (result)
+  if (everyResult)
   {
     this->ScatterOutputs(inputVector, outputVector, spread);
   }
-  else if (!root)
+  else
   {
     emptyOutputs(this, outputVector);
   }
-  return result;
+  return everyResult;
 }
 
 //------------------------------------------------------------------------------
@@ -635,8 +718,14 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessLocally(
   catch (const swm::OtherProcessStopped& e)
   {
     emptyOutputs(this, outputVector);
-    // The rank that stopped first says why (ReportCollectedErrors()).
-    return this->CollectingErrors ? 0 : this->Fail(e.what());
+    // The rank that stopped first says why (ReportCollectedErrors()); this is said only where
+    // none did, as when that rank's user aborted it.
+    if (this->CollectingErrors)
+    {
+      this->CollectedFallback = e.what();
+      return 0;
+    }
+    return this->Fail(e.what());
   }
   catch (const std::bad_alloc&)
   {
@@ -677,8 +766,13 @@ void vtkSpectralWatermarkAlgorithm::ReportCollectedErrors()
   const int ranks = controller->GetNumberOfProcesses();
   const bool root = controller->GetLocalProcessId() == 0;
   this->CollectingErrors = false;
-  const std::string mine = std::move(this->CollectedError);
+  // A reason, or else a fallback marked by a leading '-', which rank 0 reports only when no
+  // rank gave a reason.
+  const std::string mine = !this->CollectedError.empty() ? "+" + this->CollectedError
+    : !this->CollectedFallback.empty()                   ? "-" + this->CollectedFallback
+                                                         : std::string();
   this->CollectedError.clear();
+  this->CollectedFallback.clear();
   const int length = static_cast<int>(mine.size());
   std::vector<int> lengths(static_cast<size_t>(ranks), 0);
   controller->Gather(&length, lengths.data(), 1, 0);
@@ -696,14 +790,19 @@ void vtkSpectralWatermarkAlgorithm::ReportCollectedErrors()
   }
   // Each distinct reason once, with the ranks that gave it when they do not all agree.
   std::map<std::string, std::vector<int>> ranksOf;
+  std::map<std::string, std::vector<int>> fallbacks;
   for (int r = 0; r < ranks; ++r)
   {
-    if (counts[static_cast<size_t>(r)] > 0)
+    const auto count = static_cast<size_t>(counts[static_cast<size_t>(r)]);
+    if (count > 1)
     {
-      ranksOf[all.substr(static_cast<size_t>(offsets[static_cast<size_t>(r)]),
-                static_cast<size_t>(counts[static_cast<size_t>(r)]))]
-        .push_back(r);
+      const size_t at = static_cast<size_t>(offsets[static_cast<size_t>(r)]);
+      (all[at] == '+' ? ranksOf : fallbacks)[all.substr(at + 1, count - 1)].push_back(r);
     }
+  }
+  if (ranksOf.empty())
+  {
+    ranksOf = std::move(fallbacks);
   }
   for (const auto& [why, where] : ranksOf)
   {

@@ -207,8 +207,7 @@ private:
   struct CompositeInputState
   {
     bool inputIsComposite = false;
-    bool inBlock = false;         // between a block's REQUEST_DATA_OBJECT and its REQUEST_DATA
-    bool refusalReported = false; // once per run over the blocks
+    bool inBlock = false; // between a block's REQUEST_DATA_OBJECT and its REQUEST_DATA
   };
   CompositeInputState CompositeInput;
   /// Follows the requests to tell a run over a composite input's blocks (see the .cxx).
@@ -234,9 +233,11 @@ private:
   void ReportCollectedErrors();
   std::string Action;
   std::string AbortedWork;
-  /// While a gathered request runs, Fail() keeps its reason here for ReportCollectedErrors().
+  /// While a gathered request runs, Fail() keeps its reason here for ReportCollectedErrors(),
+  /// and a rank that only met another's end keeps what it met.
   bool CollectingErrors = false;
   std::string CollectedError;
+  std::string CollectedFallback;
   struct SharedInputs;
   /// What ProcessShared() sent or received last, per input, so unchanged inputs are not sent.
   std::unique_ptr<SharedInputs> Shared;

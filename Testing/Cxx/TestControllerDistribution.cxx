@@ -412,6 +412,20 @@ TEST(ControllerDistribution, CompositeInputsAreRefusedOnEachRankAloneAndAMeshAft
   {
     EXPECT_EQ(errors, "");
   }
+  // Rank 0 holding no block at all still says why.
+  vtkNew<vtkMultiBlockDataSet> onlyRankOne;
+  onlyRankOne->SetNumberOfBlocks(2);
+  if (ranks()->GetLocalProcessId() == 1)
+  {
+    onlyRankOne->SetBlock(1, mesh);
+  }
+  errors.clear();
+  patches->SetInputData(onlyRankOne);
+  patches->Update();
+  if (ranks()->GetLocalProcessId() == 0)
+  {
+    EXPECT_NE(errors.find("not composite data"), std::string::npos) << errors;
+  }
   // The same filter given a polygon mesh works again, on every rank together.
   vtkNew<vtkPolyData> nothing;
   patches->SetInputData(ranks()->GetLocalProcessId() == 0 ? mesh.Get() : nothing.Get());
