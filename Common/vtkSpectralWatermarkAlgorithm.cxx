@@ -289,18 +289,12 @@ vtkTypeBool vtkSpectralWatermarkAlgorithm::ProcessRequest(
     {
       // Refused on each rank alone, with no collective call: ranks that hold different blocks
       // would otherwise wait on each other. FollowCompositeInput() said why.
-      this->CompositeInput.inBlock = false;
       emptyOutputs(this, outputVector);
       return 0;
     }
     return this->ProcessGathered(request, inputVector, outputVector);
   }
-  const vtkTypeBool result = this->ProcessLocally(request, inputVector, outputVector);
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
-  {
-    this->CompositeInput.inBlock = false;
-  }
-  return result;
+  return this->ProcessLocally(request, inputVector, outputVector);
 }
 
 //------------------------------------------------------------------------------
@@ -363,10 +357,10 @@ struct vtkSpectralWatermarkAlgorithm::GatheredInputs
     const vtkDataObject* piece = nullptr; // never dereferenced
     vtkMTimeType time = 0;
     bool valid = false;
-    vtkSmartPointer<vtkPolyData> whole; // rank 0: the input the filter was given
+    // Rank 0: the input the filter was given (`input.whole`), with its pieces' structure when
+    // it was put together from pieces.
+    SpreadInput input;
     vtkMTimeType wholeTime = 0;
-    bool merged = false; // rank 0: whether `whole` was put together from pieces
-    SpreadInput spread;
   };
   std::vector<Last> last;
 };
@@ -398,7 +392,7 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
   // that its caches (the extraction's spectra) hit for a spread input too, and nothing is sent.
   // The merged mesh counts too: it shares arrays with outputs that stay whole on rank 0.
   const int same = last.valid && last.piece == piece && piece && last.time == piece->GetMTime() &&
-    (!last.whole || last.whole->GetMTime() == last.wholeTime);
+    (!last.input.whole || last.input.whole->GetMTime() == last.wholeTime);
   int everySame = 0;
   controller->AllReduce(&same, &everySame, 1, vtkCommunicator::MIN_OP);
   if (!everySame)
@@ -420,13 +414,13 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
       if (root && unmerged.empty())
       {
         pieces[0] = piece;
-        last.whole = wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged, last.merged);
-        last.wholeTime = last.whole ? last.whole->GetMTime() : 0;
-        for (size_t r = 0; last.merged && r < pieces.size(); ++r)
+        bool merged = false;
+        last.input.whole = wholeInput(pieces, controller->GetNumberOfProcesses(), unmerged, merged);
+        last.wholeTime = last.input.whole ? last.input.whole->GetMTime() : 0;
+        for (size_t r = 0; merged && r < pieces.size(); ++r)
         {
-          last.spread.pieces.push_back(skeletonOf(pieces[r]));
+          last.input.pieces.push_back(skeletonOf(pieces[r]));
         }
-        last.spread.whole = last.whole;
       }
     }
     catch (const std::bad_alloc&)
@@ -443,13 +437,13 @@ void vtkSpectralWatermarkAlgorithm::GatherInput(vtkInformation* info, size_t ind
   }
   if (root && last.valid)
   {
-    if (last.whole && last.whole != piece)
+    if (last.input.whole && last.input.whole != piece)
     {
-      info->Set(vtkDataObject::DATA_OBJECT(), last.whole);
+      info->Set(vtkDataObject::DATA_OBJECT(), last.input.whole);
     }
-    if (last.merged)
+    if (!last.input.pieces.empty())
     {
-      spread[info] = last.spread;
+      spread[info] = last.input;
     }
   }
 }

@@ -207,7 +207,7 @@ private:
   struct CompositeInputState
   {
     bool inputIsComposite = false;
-    bool inBlock = false; // between a block's REQUEST_DATA_OBJECT and its REQUEST_DATA
+    bool inBlock = false; // since a block's REQUEST_DATA_OBJECT, until the next one
   };
   CompositeInputState CompositeInput;
   /// Follows the requests to tell a run over a composite input's blocks (see the .cxx).
