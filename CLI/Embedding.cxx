@@ -78,6 +78,7 @@ Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::stri
   settings.patches.configure(patches);
   patches->SetMethod(presetMethod(settings.preset));
   patches->SetPaperChoices(settings.paperChoices.c_str());
+  patches->SetNumberOfThreads(settings.threads);
   auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
   embed->SetInputConnection(patches->GetOutputPort());
   embed->SetKey(key.c_str());

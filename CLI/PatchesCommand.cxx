@@ -31,6 +31,7 @@ struct PatchesOptions
   PatchOptions patches;
   std::string preset = swm::methodName(swm::Method::SpectralWatermark);
   std::string paperChoices;
+  int threads = 0;
   bool force = false;
 };
 
@@ -51,6 +52,7 @@ void runPatches(const PatchesOptions& options)
   options.patches.configure(patches);
   patches->SetMethod(presetMethod(options.preset));
   patches->SetPaperChoices(options.paperChoices.c_str());
+  patches->SetNumberOfThreads(options.threads);
   update(patches);
   vtkPolyData* output = patches->GetOutput();
   writeMesh(output, options.output, options.force, { options.input });
@@ -92,6 +94,11 @@ void addPatchesCommand(CLI::App& app)
   addPresetOption(command, options->preset, options->paperChoices,
     "Whose layout: spectralwatermark, or ohbuchi2002, where both --seeds are the first two "
     "patch centres and their distance is the lattice spacing");
+  command
+    ->add_option("--threads", options->threads,
+      "Threads (the layout tries several lattice spacings at once); 0 uses all cores")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 1024));
   command->add_flag("--force", options->force, "Replace OUTPUT if it exists");
   command->callback([options]() { runPatches(*options); });
 }

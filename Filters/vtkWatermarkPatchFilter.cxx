@@ -63,7 +63,8 @@ int vtkWatermarkPatchFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   options.seedsAreCenters = !departures.has(swm::Departure::SeedDirection);
   options.partition = departures.has(swm::Departure::PatchPartition);
-  const swm::PatchLayout layout = swm::buildPatches(mesh.points, graph, options);
+  const swm::PatchLayout layout =
+    swm::buildPatches(mesh.points, graph, options, swm::bridge::execution(this, 0.1, 0.95));
   for (const std::string& warning : layout.warnings)
   {
     vtkWarningMacro("" << warning << ".");

@@ -24,6 +24,9 @@
  * gets no patch unless the whole mesh is smaller, in which case each component becomes one
  * patch and a warning is issued.
  *
+ * The lattice spacings the layout tries run at once on NumberOfThreads threads; the patches do
+ * not depend on it. Progress is reported while the lattice is laid, and an abort stops it.
+ *
  * @sa vtkSpectralWatermarkEmbed
  */
 
@@ -59,7 +62,9 @@ public:
   ///@{
   /**
    * Upper bound on the number of patches; 0 (the default) keeps all that fit. The patches kept
-   * are those laid first, nearest the seeds.
+   * are those laid first, nearest the seeds. Under the default method each is the cell it has
+   * among all the centres laid, as large as without a maximum, and the rest of the surface
+   * carries nothing.
    */
   vtkSetClampMacro(MaximumNumberOfPatches, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfPatches, vtkIdType);

@@ -39,6 +39,7 @@ Watermarked embed(vtkPolyData* mesh, long long patchSize, long long maximumPatch
   patches->SetMaximumNumberOfPatches(maximumPatches);
   patches->SetMethod(static_cast<int>(method));
   patches->SetPaperChoices(choice.paperChoices.c_str());
+  patches->SetNumberOfThreads(threads);
   auto filter = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
   filter->SetMethod(static_cast<int>(method));
   filter->SetPaperChoices(choice.paperChoices.c_str());

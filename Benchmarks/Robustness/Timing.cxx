@@ -41,6 +41,7 @@ nlohmann::json runTiming(const Settings& settings)
       auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
       patches->SetInputData(horse);
       patches->SetPatchSize(7000);
+      patches->SetNumberOfThreads(threads);
       auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
       embed->SetInputConnection(patches->GetOutputPort());
       embed->SetKey("bench key");

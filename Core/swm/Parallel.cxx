@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <exception>
@@ -25,96 +26,181 @@ int resolvedThreadCount(const Execution& execution)
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-void parallelFor(Index count, const Execution& execution, const std::function<void(Index)>& work)
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+/// How often progress is sampled while indices that report their shares run.
+constexpr auto ReportInterval = std::chrono::milliseconds(100);
+
+/// runIndices() on one thread, the calling one: progress between indices and, when an index
+/// reports its share, at most every ReportInterval within it.
+void runOnCallingThread(Index count, const Execution& execution,
+  const std::function<void(Index, const ShareReport&)>& work)
+{
+  bool aborted = false;
+  auto lastReport = Clock::now();
+  for (Index i = 0; i < count && !aborted; ++i)
+  {
+    const ShareReport report = [&](double share)
+    {
+      if (!aborted && execution.progress && Clock::now() - lastReport >= ReportInterval)
+      {
+        lastReport = Clock::now();
+        aborted = !execution.progress((i + std::clamp(share, 0.0, 1.0)) / count);
+      }
+      return !aborted;
+    };
+    work(i, report);
+    if (!aborted && execution.progress && !execution.progress(static_cast<double>(i + 1) / count))
+    {
+      aborted = true;
+    }
+  }
+  if (aborted)
+  {
+    throw Aborted();
+  }
+}
+
+/// What runIndices()'s workers and the calling thread share.
+struct IndexRun
+{
+  IndexRun(Index count, bool polled)
+    : Count(count)
+    , Polled(polled)
+    , Shares(polled ? count : 0)
+  {
+    for (std::atomic<double>& share : this->Shares)
+    {
+      share = 0.0;
+    }
+  }
+
+  /// A worker: takes the next index until none is left or the run stops.
+  void work(const std::function<void(Index, const ShareReport&)>& work)
+  {
+    while (!this->Stop.load())
+    {
+      const Index i = this->Next.fetch_add(1);
+      if (i >= this->Count)
+      {
+        break;
+      }
+      const ShareReport report = [this, i](double share)
+      {
+        if (this->Polled)
+        {
+          this->Shares[i] = std::clamp(share, 0.0, 1.0);
+        }
+        return !this->Stop.load();
+      };
+      try
+      {
+        work(i, report);
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        if (!this->Failure)
+        {
+          this->Failure = std::current_exception();
+        }
+        this->Stop = true;
+      }
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        if (this->Polled)
+        {
+          this->Shares[i] = 1.0;
+        }
+        ++this->Completed;
+      }
+      this->Changed.notify_one();
+    }
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      ++this->Finished;
+    }
+    this->Changed.notify_one();
+  }
+
+  /// The indices done: those completed, and with `Polled` the shares of those running.
+  double done() const
+  {
+    if (!this->Polled)
+    {
+      return static_cast<double>(this->Completed);
+    }
+    double sum = 0.0;
+    for (const std::atomic<double>& share : this->Shares)
+    {
+      sum += share.load();
+    }
+    return sum;
+  }
+
+  const Index Count;
+  const bool Polled;
+  std::atomic<Index> Next{ 0 };
+  std::atomic<bool> Stop{ false };
+  std::vector<std::atomic<double>> Shares;
+  std::mutex Mutex;
+  std::condition_variable Changed;
+  Index Completed = 0;
+  int Finished = 0;
+  std::exception_ptr Failure;
+};
+
+/// The loop of parallelFor() and parallelForWithShares(); with `polled`, progress also counts
+/// the shares that running indices report, and is sampled every ReportInterval.
+void runIndices(Index count, const Execution& execution,
+  const std::function<void(Index, const ShareReport&)>& work, bool polled)
 {
   if (count <= 0)
   {
     return;
   }
   const int threads = static_cast<int>(std::min<Index>(resolvedThreadCount(execution), count));
-  std::atomic<Index> next{ 0 };
-  std::atomic<bool> stop{ false };
-  std::mutex mutex;
-  std::condition_variable changed;
-  Index completed = 0;
-  int finished = 0;
-  std::exception_ptr failure;
-
-  const auto worker = [&]()
-  {
-    while (!stop.load())
-    {
-      const Index i = next.fetch_add(1);
-      if (i >= count)
-      {
-        break;
-      }
-      try
-      {
-        work(i);
-      }
-      catch (...)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure)
-        {
-          failure = std::current_exception();
-        }
-        stop = true;
-      }
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        ++completed;
-      }
-      changed.notify_one();
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      ++finished;
-    }
-    changed.notify_one();
-  };
-
-  bool aborted = false;
-  std::vector<std::thread> pool;
   if (threads == 1)
   {
-    // Run on the calling thread, reporting progress between indices.
-    for (Index i = 0; i < count && !aborted; ++i)
-    {
-      work(i);
-      if (execution.progress && !execution.progress(static_cast<double>(i + 1) / count))
-      {
-        aborted = true;
-      }
-    }
+    runOnCallingThread(count, execution, work);
+    return;
   }
-  else
+  IndexRun run(count, polled);
+  bool aborted = false;
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
   {
-    // The calling thread only reports progress; the workers do the work.
-    for (int t = 0; t < threads; ++t)
-    {
-      pool.emplace_back(worker);
-    }
+    pool.emplace_back([&run, &work] { run.work(work); });
+  }
+  {
+    // The calling thread only reports progress; the workers do the work. The lock ends with
+    // this block, before the workers are joined.
     Index reported = 0;
-    std::unique_lock<std::mutex> lock(mutex);
+    double reportedDone = 0.0;
+    std::unique_lock<std::mutex> lock(run.Mutex);
     for (;;)
     {
-      changed.wait(lock, [&] { return completed > reported || finished == threads; });
-      if (completed == reported)
+      const auto ready = [&] { return run.Completed > reported || run.Finished == threads; };
+      const bool woken = polled ? run.Changed.wait_for(lock, ReportInterval, ready)
+                                : (run.Changed.wait(lock, ready), true);
+      if (woken && run.Completed == reported && run.Finished == threads)
       {
         break;
       }
-      reported = completed;
-      if (execution.progress && !failure)
+      reported = run.Completed;
+      const double done = run.done();
+      if (execution.progress && !run.Failure && !run.Stop && done > reportedDone)
       {
+        reportedDone = done;
         lock.unlock();
-        const bool goOn = execution.progress(static_cast<double>(reported) / count);
+        const bool goOn = execution.progress(done / count);
         lock.lock();
         if (!goOn)
         {
           aborted = true;
-          stop = true;
+          run.Stop = true;
         }
       }
     }
@@ -123,14 +209,28 @@ void parallelFor(Index count, const Execution& execution, const std::function<vo
   {
     t.join();
   }
-  if (failure)
+  if (run.Failure)
   {
-    std::rethrow_exception(failure);
+    std::rethrow_exception(run.Failure);
   }
   if (aborted)
   {
     throw Aborted();
   }
+}
+
+} // namespace
+
+void parallelFor(Index count, const Execution& execution, const std::function<void(Index)>& work)
+{
+  runIndices(
+    count, execution, [&](Index i, const ShareReport&) { work(i); }, false);
+}
+
+void parallelForWithShares(Index count, const Execution& execution,
+  const std::function<void(Index, const ShareReport&)>& work)
+{
+  runIndices(count, execution, work, true);
 }
 
 std::vector<int> assignToProcesses(const std::vector<double>& costs, int processes)

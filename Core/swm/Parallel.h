@@ -59,6 +59,19 @@ struct Execution
  */
 void parallelFor(Index count, const Execution& execution, const std::function<void(Index)>& work);
 
+/// How work(i) of parallelForWithShares() tells how far it has got: the share of index i done
+/// (0 to 1). It returns false once the run is to stop; the work should then throw swm::Aborted.
+/// Any thread may call it.
+using ShareReport = std::function<bool(double share)>;
+
+/**
+ * parallelFor() for a few long indices: work(i, report) tells through `report` how far index i
+ * has got, and the calling thread passes the indices' summed shares on to execution.progress
+ * about ten times a second, so that progress moves and an abort is seen while indices run.
+ */
+void parallelForWithShares(Index count, const Execution& execution,
+  const std::function<void(Index, const ShareReport&)>& work);
+
 /**
  * The process that runs each of `costs.size()` indices: the costliest first, each onto the
  * process with the least cost so far (the lower process on a tie, the lower index on equal

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -318,4 +320,52 @@ TEST(DistributedFor, TheProcessesAgreeAndTakeProcessZerosText)
   // Without a distribution, each process has its own.
   EXPECT_EQ(swm::fromProcessZero({}, "alone"), "alone");
   EXPECT_FALSE(swm::onEveryProcess({}, false));
+}
+
+TEST(ParallelForWithShares, ProgressMovesWhileIndicesRunAndAnAbortReachesThem)
+{
+  // Two indices that each take about 0.6 s, in steps that say how far they have got: the
+  // calling thread, waking about every 0.1 s, reports their shares before either ends.
+  for (const int threads : { 1, 2 })
+  {
+    swm::Execution execution;
+    execution.threads = threads;
+    std::atomic<int> ended{ 0 };
+    std::vector<double> beforeAnyEnded;
+    execution.progress = [&](double fraction)
+    {
+      if (ended.load() == 0)
+      {
+        beforeAnyEnded.push_back(fraction);
+      }
+      return true;
+    };
+    const auto steps = [&](Index, const swm::ShareReport& report)
+    {
+      for (int step = 1; step <= 6; ++step)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        if (!report(step / 6.0))
+        {
+          throw swm::Aborted();
+        }
+      }
+      ++ended;
+    };
+    swm::parallelForWithShares(2, execution, steps);
+    EXPECT_EQ(ended.load(), 2);
+    ASSERT_FALSE(beforeAnyEnded.empty()) << threads << " threads";
+    EXPECT_GT(beforeAnyEnded.front(), 0.0);
+    EXPECT_LT(beforeAnyEnded.back(), 1.0);
+
+    // A stop asked for while they run reaches them through report().
+    ended = 0;
+    std::atomic<int> refused{ 0 };
+    execution.progress = [&](double) { return false; };
+    const auto stopping = [&](Index i, const swm::ShareReport& report)
+    { steps(i, [&](double share) { return report(share) || (++refused, false); }); };
+    EXPECT_THROW(swm::parallelForWithShares(2, execution, stopping), swm::Aborted);
+    EXPECT_EQ(ended.load(), 0) << "an index ran to its end after the stop";
+    EXPECT_GE(refused.load(), 1);
+  }
 }

@@ -131,14 +131,8 @@ TEST(Embedding, ProgressIsReportedAndAbortStops)
   const swm::WatermarkLayout layout = layoutFor(8, 2, 1e-3);
   for (const int threads : { 1, 2 })
   {
-    swm::Execution execution;
-    execution.threads = threads;
     std::vector<double> reported;
-    execution.progress = [&](double fraction)
-    {
-      reported.push_back(fraction);
-      return true;
-    };
+    swm::Execution execution = swm::testing::recordingProgress(threads, reported);
     swm::embedWatermark(
       scene.mesh.points, scene.graph, scene.patches, message, chips, layout, execution);
     ASSERT_EQ(reported.empty(), false);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 using swm::Index;
@@ -195,6 +196,65 @@ TEST(PatchLayout, SameInputGivesSamePatches)
   EXPECT_EQ(regrown.vertices, a.vertices);
 }
 
+TEST(PatchLayout, TheSpacingsTriedInParallelGiveTheSerialLayout)
+{
+  // Centres recorded from the layout before its spacings were tried in parallel (0ba45fb), on
+  // the bunny: default seeds, and seeds 0 and 5, which lie nearer than one spacing.
+  const swm::SurfaceMesh bunny =
+    swm::testing::readPlainOFF(std::string(SWM_DATA_DIR) + "/bunny_closed_34835v.off");
+  const MeshGraph graph = MeshGraph::fromPolygons(bunny.points, bunny.polygons);
+  const std::vector<Index> defaultSeeds{ 526, 16047, 8879, 16257, 29784, 11818, 18911, 13162, 31118,
+    1659, 7814, 10806, 31337, 30060, 29591, 14752, 32302, 17888, 31849, 34117, 21205, 20845, 16236,
+    1173, 9332, 11452, 1805, 6905, 18108 };
+  const std::vector<Index> nearSeeds{ 2876, 8940, 21532, 3076, 354, 14671, 4535, 6882, 27856, 14965,
+    2093, 6388, 16557, 21343, 25230, 32927, 26174, 31374, 21128, 20164, 17020, 30277, 18292, 20329,
+    7739, 4926 };
+  for (const int threads : { 1, 2, 16 })
+  {
+    swm::Execution execution;
+    execution.threads = threads;
+    PatchOptions options;
+    options.patchSize = 1000;
+    options.partition = true;
+    const PatchLayout layout = swm::buildPatches(bunny.points, graph, options, execution);
+    EXPECT_EQ(layout.centers, defaultSeeds) << threads << " threads";
+    expectDisjointAndConnected(graph, layout);
+    options.seeds[0] = 0;
+    options.seeds[1] = 5;
+    EXPECT_EQ(swm::buildPatches(bunny.points, graph, options, execution).centers, nearSeeds)
+      << threads << " threads";
+  }
+}
+
+TEST(PatchLayout, TheLayoutReportsProgressAndStopsWhenAsked)
+{
+  const Fixture torus(swm::testing::torus(160, 60));
+  PatchOptions options;
+  options.patchSize = 300;
+  for (const int threads : { 1, 2 })
+  {
+    std::vector<double> reported;
+    swm::Execution execution = swm::testing::recordingProgress(threads, reported);
+    const PatchLayout layout =
+      swm::buildPatches(torus.mesh.points, torus.graph, options, execution);
+    EXPECT_GT(layout.size(), 20);
+    ASSERT_FALSE(reported.empty());
+    EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+    EXPECT_GT(reported.front(), 0.0);
+    EXPECT_LE(reported.back(), 1.0);
+
+    int calls = 0;
+    execution.progress = [&](double)
+    {
+      ++calls;
+      return false;
+    };
+    EXPECT_THROW(
+      swm::buildPatches(torus.mesh.points, torus.graph, options, execution), swm::Aborted);
+    EXPECT_GE(calls, 1);
+  }
+}
+
 TEST(PatchLayout, FirstSeedIsTheFirstCentre)
 {
   const Fixture torus(swm::testing::torus(64, 24));
@@ -273,6 +333,21 @@ TEST(PatchLayout, MaximumNumberOfPatchesKeepsTheFirstOnes)
   {
     EXPECT_EQ(three.centers[p], all.centers[p]);
   }
+
+  // Whole cells under a maximum are the cells they have in the whole partition: no larger, and
+  // the rest of the surface is in no patch.
+  const PatchLayout partition = torus.patches(100, 0, -1, -1, true);
+  const PatchLayout firstThree = torus.patches(100, 3, -1, -1, true);
+  ASSERT_EQ(firstThree.size(), 3);
+  Index covered = 0;
+  for (Index p = 0; p < 3; ++p)
+  {
+    EXPECT_EQ(firstThree.centers[p], partition.centers[p]);
+    EXPECT_EQ(firstThree.vertices[p], partition.vertices[p]);
+    covered += static_cast<Index>(firstThree.vertices[p].size());
+  }
+  EXPECT_LT(covered, torus.graph.numberOfVertices() / 2);
+  expectDisjointAndConnected(torus.graph, firstThree);
 }
 
 TEST(PatchLayout, PolygonsHolesAndComponents)

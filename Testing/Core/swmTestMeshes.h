@@ -5,6 +5,7 @@
 
 // Synthetic meshes whose graphs and symmetries are known exactly.
 
+#include "swm/Parallel.h"
 #include "swm/Types.h"
 
 #include <algorithm>
@@ -18,6 +19,19 @@ namespace swm
 {
 namespace testing
 {
+
+/// An execution on `threads` threads whose progress goes on and is recorded in `reported`.
+inline Execution recordingProgress(int threads, std::vector<double>& reported)
+{
+  Execution execution;
+  execution.threads = threads;
+  execution.progress = [&reported](double fraction)
+  {
+    reported.push_back(fraction);
+    return true;
+  };
+  return execution;
+}
 
 /// An nx-by-ny grid of unit squares in the plane z = 0, each split into two triangles along
 /// the same diagonal. Vertex (i, j) has id j * nx + i.

@@ -109,6 +109,8 @@ TEST(ProgressAndAbort, EmbedExtractAlignAndResample)
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
   patches->SetInputData(bunny);
   patches->SetPatchSize(1000);
+  patches->SetNumberOfThreads(1);
+  expectProgressAndAbort(patches, "vtkWatermarkPatchFilter", 5);
   patches->Update();
   auto embed = vtkSmartPointer<vtkSpectralWatermarkEmbed>::New();
   embed->SetInputConnection(patches->GetOutputPort());

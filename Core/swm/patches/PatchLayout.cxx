@@ -30,6 +30,12 @@ std::vector<Index> PatchLayout::patchIds(Index numberOfVertices) const
 namespace
 {
 
+/// What one try of a lattice spacing holds per vertex, about: a Dijkstra workspace (41 bytes),
+/// the lattice's two nearest centres (16) and its queue.
+constexpr double LayoutBytesPerVertex = 100.0;
+/// The most the tries that run at once may hold together.
+constexpr double LayoutWorkspaceBudget = 4.0 * (1 << 30);
+
 struct Component
 {
   std::vector<Index> vertices; // ascending
@@ -102,9 +108,12 @@ double discRadius(Dijkstra& dijkstra, Index center, Index size)
 class LatticeBuilder
 {
 public:
-  LatticeBuilder(Dijkstra& dijkstra, double spacing)
+  /// `report` gets the share of the component's vertices reached so far.
+  LatticeBuilder(Dijkstra& dijkstra, double spacing, Index componentSize, const ShareReport& report)
     : Search(dijkstra)
     , Spacing(spacing)
+    , ComponentSize(componentSize)
+    , Report(report)
     , Nearest(dijkstra.graph().numberOfVertices(), Unset)
     , SecondNearest(dijkstra.graph().numberOfVertices(), Unset)
   {
@@ -124,6 +133,10 @@ public:
       if (this->Nearest[v] >= this->Spacing && score == this->score(v))
       {
         this->add(v);
+        if (!this->Report(static_cast<double>(this->Reached) / this->ComponentSize))
+        {
+          throw Aborted();
+        }
       }
     }
     return this->Centers;
@@ -146,6 +159,7 @@ private:
       { center },
       [&](Index v, double d)
       {
+        this->Reached += this->Nearest[v] == Unset;
         if (d < this->Nearest[v])
         {
           this->SecondNearest[v] = this->Nearest[v];
@@ -166,6 +180,9 @@ private:
 
   Dijkstra& Search;
   const double Spacing;
+  const Index ComponentSize;
+  const ShareReport& Report;
+  Index Reached = 0;
   std::vector<double> Nearest;
   std::vector<double> SecondNearest;
   std::vector<Index> Centers;
@@ -189,13 +206,19 @@ std::vector<Index> voronoiCells(Dijkstra& dijkstra, const std::vector<Index>& ce
 /**
  * Drops centres whose cells are too small for a patch. Each round removes every short cell that
  * is smaller than all its short neighbours (later centres lose ties), so that a neighbour that
- * gains its vertices may become large enough.
+ * gains its vertices may become large enough. `report` gets the share of the work done.
  */
-std::vector<Index> pruneShortCells(Dijkstra& dijkstra, std::vector<Index> centers, Index patchSize)
+std::vector<Index> pruneShortCells(
+  Dijkstra& dijkstra, std::vector<Index> centers, Index patchSize, const ShareReport& report)
 {
   const MeshGraph& graph = dijkstra.graph();
-  while (!centers.empty())
+  // The number of rounds is not known ahead; each reports half of what is left.
+  for (double share = 0.0; !centers.empty(); share = 0.5 * (1.0 + share))
   {
+    if (!report(share))
+    {
+      throw Aborted();
+    }
     const std::vector<Index> cellSize = voronoiCells(dijkstra, centers);
     const auto rank = [&](Index c) { return std::make_pair(cellSize[c], -c); };
     std::vector<char> remove(centers.size(), 0);
@@ -246,35 +269,50 @@ double seedDistance(Dijkstra& dijkstra, const Index (&seeds)[2])
   return dijkstra.distance(seeds[1]);
 }
 
-/// Lays the centre lattices of all components large enough for a patch, in component order.
-std::vector<Index> layLattices(const std::vector<Point3>& points, Dijkstra& dijkstra,
-  const std::vector<Component>& components, const std::vector<Index>& order, Index seedComponent,
-  const PatchOptions& options, double spacingFactor, double* firstSpacing)
+/// What one component's lattice starts from, whatever the spacing tried.
+struct LatticeStart
 {
-  const Index n = dijkstra.graph().numberOfVertices();
-  const Index patchSize = options.patchSize;
-  std::vector<Index> centers;
+  Index component = -1;
+  /// The first centre.
+  Index first = -1;
+  /// The vertex the first edge points to: the second seed, or the vertex farthest from `first`.
+  Index towards = -1;
+  /// The seeds are the first two centres, `spacing` apart; otherwise the spacing is a factor
+  /// times `spacing`, the radius of a patch's disc at `first`.
+  bool seedsAreCenters = false;
+  double spacing = 0.0;
+  /// The shortest path from `towards` back to `first`, with each vertex's distance from `first`.
+  std::vector<std::pair<Index, double>> path;
+};
+
+/// The lattice starts of all components large enough for a patch, in component order.
+std::vector<LatticeStart> latticeStarts(const std::vector<Point3>& points, Dijkstra& dijkstra,
+  const std::vector<Component>& components, const std::vector<Index>& order, Index seedComponent,
+  const PatchOptions& options)
+{
+  std::vector<LatticeStart> starts;
   for (const Index c : order)
   {
     const Component& component = components[c];
-    if (static_cast<Index>(component.vertices.size()) < patchSize)
+    if (static_cast<Index>(component.vertices.size()) < options.patchSize)
     {
       continue;
     }
-    const Index first =
+    LatticeStart start;
+    start.component = c;
+    start.first =
       c == seedComponent ? options.seeds[0] : vertexNearestMean(points, component.vertices);
-    const bool seedsAreCenters = options.seedsAreCenters && c == seedComponent;
-    double spacing = seedsAreCenters ? seedDistance(dijkstra, options.seeds)
-                                     : spacingFactor * discRadius(dijkstra, first, patchSize);
-    if (!(spacing > 0.0))
+    start.seedsAreCenters = options.seedsAreCenters && c == seedComponent;
+    start.spacing = start.seedsAreCenters ? seedDistance(dijkstra, options.seeds)
+                                          : discRadius(dijkstra, start.first, options.patchSize);
+    if (!(start.spacing > 0.0))
     {
-      throw Error("the mesh has a patch of " + std::to_string(patchSize) +
+      throw Error("the mesh has a patch of " + std::to_string(options.patchSize) +
         " vertices with no extent: its points coincide");
     }
-
     // Distances from the first seed, and the farthest vertex (ties go to the lowest id).
-    Index farthest = first;
-    dijkstra.run({ first },
+    Index farthest = start.first;
+    dijkstra.run({ start.first },
       [&](Index v, double d)
       {
         if (d > dijkstra.distance(farthest) || (d == dijkstra.distance(farthest) && v < farthest))
@@ -283,34 +321,70 @@ std::vector<Index> layLattices(const std::vector<Point3>& points, Dijkstra& dijk
         }
         return true;
       });
-    const Index towards = c == seedComponent ? options.seeds[1] : farthest;
-    const double seedDistance = dijkstra.distance(towards);
-    Index second = -1;
-    if (seedsAreCenters)
+    start.towards = c == seedComponent ? options.seeds[1] : farthest;
+    for (Index v = start.towards; v >= 0; v = dijkstra.parent(v))
     {
-      second = towards;
+      start.path.emplace_back(v, dijkstra.distance(v));
     }
-    else if (seedDistance >= spacing)
+    starts.push_back(std::move(start));
+  }
+  return starts;
+}
+
+/**
+ * The second centre of a component's lattice at `spacing`: the second seed when the seeds are
+ * centres, else the vertex one spacing out along the shortest path towards it; -1 when that
+ * path is shorter than the spacing.
+ */
+Index secondCenter(const LatticeStart& start, double spacing)
+{
+  if (start.seedsAreCenters)
+  {
+    return start.towards;
+  }
+  const double towardsDistance = start.path.front().second;
+  if (towardsDistance >= spacing)
+  {
+    // The path runs towards the first seed, so its last vertex that far is the nearest one.
+    Index second = -1;
+    for (const auto& [v, d] : start.path)
     {
-      // The vertex one spacing out along the shortest path towards the second seed.
-      for (Index v = towards; v >= 0; v = dijkstra.parent(v))
+      if (d >= spacing)
       {
-        if (dijkstra.distance(v) >= spacing)
-        {
-          second = v;
-        }
+        second = v;
       }
     }
-    else if (c == seedComponent)
+    return second;
+  }
+  return -1;
+}
+
+/// Lays the centre lattices of all components large enough for a patch, in component order;
+/// `report` gets the share of their vertices reached.
+std::vector<Index> layLattices(Dijkstra& dijkstra, const std::vector<Component>& components,
+  const std::vector<LatticeStart>& starts, Index seedComponent, double spacingFactor,
+  double* firstSpacing, const ShareReport& report)
+{
+  const Index n = dijkstra.graph().numberOfVertices();
+  Index total = 0;
+  for (const LatticeStart& start : starts)
+  {
+    total += static_cast<Index>(components[start.component].vertices.size());
+  }
+  std::vector<Index> centers;
+  Index before = 0;
+  for (const LatticeStart& start : starts)
+  {
+    const Index size = static_cast<Index>(components[start.component].vertices.size());
+    const double spacing = start.seedsAreCenters ? start.spacing : spacingFactor * start.spacing;
+    Index second = secondCenter(start, spacing);
+    if (second < 0 && !start.seedsAreCenters && start.component == seedComponent)
     {
       // The second seed is nearer than one spacing: take the vertex one spacing out from the
       // first seed that lies nearest to it.
       std::vector<double> fromFirst(n, Dijkstra::Unbounded);
-      for (const Index v : dijkstra.settledOrder())
-      {
-        fromFirst[v] = dijkstra.distance(v);
-      }
-      dijkstra.run({ towards },
+      dijkstra.run({ start.first }, [&](Index v, double d) { return fromFirst[v] = d, true; });
+      dijkstra.run({ start.towards },
         [&](Index v, double)
         {
           if (fromFirst[v] >= spacing && fromFirst[v] < Dijkstra::Unbounded)
@@ -325,11 +399,13 @@ std::vector<Index> layLattices(const std::vector<Point3>& points, Dijkstra& dijk
     {
       *firstSpacing = spacing;
     }
-    LatticeBuilder lattice(dijkstra, spacing);
-    const std::vector<Index> componentCenters = lattice.build(first, second);
+    const ShareReport componentReport = [&](double share)
+    { return report((before + share * size) / total); };
+    LatticeBuilder lattice(dijkstra, spacing, size, componentReport);
+    const std::vector<Index> componentCenters = lattice.build(start.first, second);
     centers.insert(centers.end(), componentCenters.begin(), componentCenters.end());
+    before += size;
   }
-
   return centers;
 }
 
@@ -475,8 +551,8 @@ Index automaticPatchSize(const MeshGraph& graph, Index wholeDomain)
   return std::max<Index>(3, std::min(largest, wholeDomain));
 }
 
-PatchLayout buildPatches(
-  const std::vector<Point3>& points, const MeshGraph& graph, const PatchOptions& options)
+PatchLayout buildPatches(const std::vector<Point3>& points, const MeshGraph& graph,
+  const PatchOptions& options, const Execution& execution)
 {
   const Index seedComponent = checkOptions(graph, static_cast<Index>(points.size()), options);
   std::vector<Component> components = connectedComponents(graph);
@@ -510,24 +586,45 @@ PatchLayout buildPatches(
 
   // Graph distances overestimate surface distances by a mesh-dependent amount, so the best
   // spacing for a given disc radius varies; try a few and keep the one that fits most patches
-  // (ties keep the wider spacing).
-  PatchLayout layout;
-  Dijkstra dijkstra(graph);
-  std::vector<Index> centers;
-  for (const double factor : { 2.0, 1.95, 1.9, 1.85, 1.8, 1.75, 1.7 })
+  // (ties keep the wider spacing). The seeds, when they are centres, fix the spacing: one try.
+  const std::vector<double> factors = spacingFromSeeds
+    ? std::vector<double>{ 2.0 }
+    : std::vector<double>{ 2.0, 1.95, 1.9, 1.85, 1.8, 1.75, 1.7 };
+  std::vector<LatticeStart> starts;
   {
-    if (spacingFromSeeds && factor != 2.0)
+    Dijkstra dijkstra(graph);
+    starts = latticeStarts(points, dijkstra, components, order, seedComponent, options);
+  }
+  // The tries are independent, each on its own thread with its own workspace; fewer run at once
+  // where their workspaces would not fit in LayoutWorkspaceBudget.
+  const double workspaceBytes =
+    LayoutBytesPerVertex * static_cast<double>(graph.numberOfVertices());
+  Execution tries = execution;
+  tries.threads = static_cast<int>(std::max(
+    1.0, std::min<double>(resolvedThreadCount(execution), LayoutWorkspaceBudget / workspaceBytes)));
+  tries.progress = [&](double share)
+  { return !execution.progress || execution.progress(0.9 * share); };
+  std::vector<std::vector<Index>> candidates(factors.size());
+  std::vector<double> spacings(factors.size(), 0.0);
+  parallelForWithShares(static_cast<Index>(factors.size()), tries,
+    [&](Index i, const ShareReport& report)
     {
-      break; // the seeds fix the spacing: one lattice
-    }
-    double spacing = 0.0;
-    std::vector<Index> candidate = pruneShortCells(dijkstra,
-      layLattices(points, dijkstra, components, order, seedComponent, options, factor, &spacing),
-      options.patchSize);
-    if (candidate.size() > centers.size())
+      Dijkstra dijkstra(graph);
+      const ShareReport latticeShare = [&](double share) { return report(0.8 * share); };
+      const ShareReport pruneShare = [&](double share) { return report(0.8 + 0.2 * share); };
+      candidates[i] = pruneShortCells(dijkstra,
+        layLattices(
+          dijkstra, components, starts, seedComponent, factors[i], &spacings[i], latticeShare),
+        options.patchSize, pruneShare);
+    });
+  PatchLayout layout;
+  std::vector<Index> centers;
+  for (size_t i = 0; i < factors.size(); ++i)
+  {
+    if (candidates[i].size() > centers.size())
     {
-      centers.swap(candidate);
-      layout.latticeSpacing = spacing;
+      centers.swap(candidates[i]);
+      layout.latticeSpacing = spacings[i];
     }
   }
   if (spacingFromSeeds &&
@@ -539,13 +636,19 @@ PatchLayout buildPatches(
       " vertices does not fit in the cell of each (choose seeds farther apart, or a smaller "
       "patch size)");
   }
-  if (options.maximumNumberOfPatches > 0 &&
-    static_cast<Index>(centers.size()) > options.maximumNumberOfPatches)
+  const Index kept = options.maximumNumberOfPatches > 0
+    ? std::min<Index>(options.maximumNumberOfPatches, static_cast<Index>(centers.size()))
+    : static_cast<Index>(centers.size());
+  if (!options.partition)
   {
-    centers.resize(options.maximumNumberOfPatches);
+    centers.resize(kept);
   }
+  // Whole cells are those of every centre laid, so that the cells kept under a maximum are no
+  // larger than without one: the surface of the centres left out carries nothing.
   PatchLayout grown =
     growPatches(graph, centers, options.partition ? graph.numberOfVertices() : options.patchSize);
+  grown.centers.resize(kept);
+  grown.vertices.resize(kept);
   layout.centers = std::move(grown.centers);
   layout.vertices = std::move(grown.vertices);
   if (layout.centers.empty())

@@ -3,6 +3,7 @@
 #ifndef swm_PatchLayout_h
 #define swm_PatchLayout_h
 
+#include "swm/Parallel.h"
 #include "swm/mesh/MeshGraph.h"
 
 #include <string>
@@ -17,7 +18,8 @@ struct PatchOptions
   /// Lower bound on the vertices of each patch. Without `partition`, every patch gets exactly
   /// this many, except on meshes smaller than it (see buildPatches()).
   Index patchSize = 1000;
-  /// 0 keeps every patch that fits.
+  /// 0 keeps every patch that fits; otherwise the first ones laid. With `partition` they are
+  /// the cells they have among all the centres laid, so the rest of the surface carries nothing.
   Index maximumNumberOfPatches = 0;
   /// The first lattice edge, from seeds[0] towards seeds[1]. Both -1 selects the default.
   Index seeds[2] = { -1, -1 };
@@ -87,10 +89,15 @@ struct PatchLayout
  * position, and the first edge points towards the vertex farthest from it. The component that
  * holds user seeds comes first; the others follow by decreasing vertex count.
  *
- * Throws swm::Error for a patch size below 3 or for invalid seeds.
+ * The spacings are tried in parallel, on `execution`'s threads (fewer where their workspaces,
+ * about 100 bytes a vertex each, would pass 4 GiB), with progress and abort; the layout does not
+ * depend on the number of threads.
+ *
+ * Throws swm::Error for a patch size below 3 or for invalid seeds, and swm::Aborted when the
+ * progress function asks to stop.
  */
-PatchLayout buildPatches(
-  const std::vector<Point3>& points, const MeshGraph& graph, const PatchOptions& options);
+PatchLayout buildPatches(const std::vector<Point3>& points, const MeshGraph& graph,
+  const PatchOptions& options, const Execution& execution = Execution());
 
 /**
  * Grows the patches of the given centres as buildPatches() does, without laying a lattice or

@@ -149,6 +149,7 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
     patches.SetMaximumNumberOfPatches(max_patches)
     patches.SetMethod(_method(method))
     patches.SetPaperChoices(_paper_choices(paper_choices))
+    patches.SetNumberOfThreads(threads)
     if seeds is not None:
         patches.SetSeedIds(*seeds)
     filt = _local(vtkSpectralWatermarkEmbed)
