@@ -9,9 +9,10 @@
  * over the surface whose first edge runs from the first seed vertex towards the second, and
  * centres whose geodesic Voronoi cells (by Dijkstra's algorithm over the surface graph, edge
  * lengths as weights) hold fewer than PatchSize vertices are dropped. Under the default method
- * each patch is its centre's whole cell, so the patches partition every component they cover;
- * under METHOD_OHBUCHI2002 each patch is the disc of the PatchSize vertices nearest its centre
- * inside its cell, as in the paper, and the rest carries nothing.
+ * each patch is its centre's whole cell, so the patches partition every component they cover
+ * (unless MaximumNumberOfPatches leaves cells out); under METHOD_OHBUCHI2002 each patch is the
+ * disc of the PatchSize vertices nearest its centre inside its cell, as in the paper, and the
+ * rest carries nothing.
  *
  * The output is the input mesh, with points, cells, point order and arrays unchanged, plus:
  * - point data `PatchId` (vtkIdType; -1 outside every patch), set as the active scalars;

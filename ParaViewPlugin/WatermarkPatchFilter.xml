@@ -12,7 +12,8 @@
         geodesic Voronoi cell, by Dijkstra's algorithm over the surface graph with edge lengths
         as weights) must hold Patch Size vertices, or the centre is dropped. Under the default
         method each patch is its centre's whole cell, so the patches cover every connected
-        component they are laid on; under ohbuchi2002 each is the disc of Patch Size vertices
+        component they are laid on (unless Maximum Number Of Patches leaves cells out); under
+        ohbuchi2002 each is the disc of Patch Size vertices
         nearest its centre, as in the paper. Patches never overlap.
 
         The output is the input mesh unchanged, plus the point array PatchId (-1 outside every
@@ -50,7 +51,8 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Upper bound on the number of patches; 0 keeps all that fit. The patches kept are
-          those laid first, nearest the seeds.
+          those laid first, nearest the seeds. Under the default method each is the cell it
+          has among all the centres laid, and the rest of the surface carries nothing.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SeedIds"

@@ -40,6 +40,7 @@ void runOnCallingThread(Index count, const Execution& execution,
 {
   bool aborted = false;
   auto lastReport = Clock::now();
+  double reported = 0.0;
   for (Index i = 0; i < count && !aborted; ++i)
   {
     const ShareReport report = [&](double share)
@@ -47,7 +48,8 @@ void runOnCallingThread(Index count, const Execution& execution,
       if (!aborted && execution.progress && Clock::now() - lastReport >= ReportInterval)
       {
         lastReport = Clock::now();
-        aborted = !execution.progress((i + std::clamp(share, 0.0, 1.0)) / count);
+        reported = std::max(reported, (i + std::clamp(share, 0.0, 1.0)) / count);
+        aborted = !execution.progress(reported);
       }
       return !aborted;
     };
@@ -152,6 +154,43 @@ struct IndexRun
   std::exception_ptr Failure;
 };
 
+/**
+ * The calling thread's part of runIndices() while the workers run: reports progress as indices
+ * complete and, with `Polled`, every ReportInterval (also unchanged, so that an abort is seen
+ * while nothing completes). Returns false when the progress function asked to stop.
+ */
+bool superviseProgress(IndexRun& run, const Execution& execution, int threads)
+{
+  Index reported = 0;
+  double reportedDone = 0.0;
+  std::unique_lock<std::mutex> lock(run.Mutex);
+  for (;;)
+  {
+    const auto ready = [&] { return run.Completed > reported || run.Finished == threads; };
+    const bool woken = run.Polled ? run.Changed.wait_for(lock, ReportInterval, ready)
+                                  : (run.Changed.wait(lock, ready), true);
+    if (woken && run.Completed == reported && run.Finished == threads)
+    {
+      return true;
+    }
+    const bool completedMore = run.Completed > reported;
+    reported = run.Completed;
+    const double done = std::max(reportedDone, run.done());
+    if (execution.progress && !run.Failure && !run.Stop && (completedMore || run.Polled))
+    {
+      reportedDone = done;
+      lock.unlock();
+      const bool goOn = execution.progress(done / run.Count);
+      lock.lock();
+      if (!goOn)
+      {
+        run.Stop = true;
+        return false;
+      }
+    }
+  }
+}
+
 /// The loop of parallelFor() and parallelForWithShares(); with `polled`, progress also counts
 /// the shares that running indices report, and is sampled every ReportInterval.
 void runIndices(Index count, const Execution& execution,
@@ -170,40 +209,24 @@ void runIndices(Index count, const Execution& execution,
   IndexRun run(count, polled);
   bool aborted = false;
   std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
+  try
   {
-    pool.emplace_back([&run, &work] { run.work(work); });
-  }
-  {
-    // The calling thread only reports progress; the workers do the work. The lock ends with
-    // this block, before the workers are joined.
-    Index reported = 0;
-    double reportedDone = 0.0;
-    std::unique_lock<std::mutex> lock(run.Mutex);
-    for (;;)
+    for (int t = 0; t < threads; ++t)
     {
-      const auto ready = [&] { return run.Completed > reported || run.Finished == threads; };
-      const bool woken = polled ? run.Changed.wait_for(lock, ReportInterval, ready)
-                                : (run.Changed.wait(lock, ready), true);
-      if (woken && run.Completed == reported && run.Finished == threads)
-      {
-        break;
-      }
-      reported = run.Completed;
-      const double done = run.done();
-      if (execution.progress && !run.Failure && !run.Stop && done > reportedDone)
-      {
-        reportedDone = done;
-        lock.unlock();
-        const bool goOn = execution.progress(done / count);
-        lock.lock();
-        if (!goOn)
-        {
-          aborted = true;
-          run.Stop = true;
-        }
-      }
+      pool.emplace_back([&run, &work] { run.work(work); });
     }
+    aborted = !superviseProgress(run, execution, threads);
+  }
+  catch (...)
+  {
+    // A thread that did not start, or a progress function that threw: no worker may outlive
+    // the run.
+    run.Stop = true;
+    for (std::thread& t : pool)
+    {
+      t.join();
+    }
+    throw;
   }
   for (std::thread& t : pool)
   {

@@ -61,7 +61,7 @@ void parallelFor(Index count, const Execution& execution, const std::function<vo
 
 /// How work(i) of parallelForWithShares() tells how far it has got: the share of index i done
 /// (0 to 1). It returns false once the run is to stop; the work should then throw swm::Aborted.
-/// Any thread may call it.
+/// Only the thread that runs work(i) may call it.
 using ShareReport = std::function<bool(double share)>;
 
 /**

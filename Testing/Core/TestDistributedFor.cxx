@@ -345,7 +345,7 @@ TEST(ParallelForWithShares, ProgressMovesWhileIndicesRunAndAnAbortReachesThem)
       for (int step = 1; step <= 6; ++step)
       {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        if (!report(step / 6.0))
+        if (!report(step / 7.0)) // short of 1 until the index ends
         {
           throw swm::Aborted();
         }
@@ -367,5 +367,45 @@ TEST(ParallelForWithShares, ProgressMovesWhileIndicesRunAndAnAbortReachesThem)
     EXPECT_THROW(swm::parallelForWithShares(2, execution, stopping), swm::Aborted);
     EXPECT_EQ(ended.load(), 0) << "an index ran to its end after the stop";
     EXPECT_GE(refused.load(), 1);
+  }
+}
+
+TEST(ParallelFor, EveryIndexOnceTheFirstFailureAndAnAbortBetweenIndices)
+{
+  for (const int threads : { 1, 2, 8 })
+  {
+    swm::Execution execution;
+    execution.threads = threads;
+    // More threads than indices, and none at all.
+    std::vector<std::atomic<int>> runs(3);
+    swm::parallelFor(3, execution, [&](Index i) { ++runs[i]; });
+    for (const std::atomic<int>& r : runs)
+    {
+      EXPECT_EQ(r.load(), 1) << threads << " threads";
+    }
+    swm::parallelFor(0, execution, [&](Index) { FAIL() << "no index to run"; });
+
+    // A failure is rethrown as thrown, not as an abort.
+    EXPECT_THROW(swm::parallelFor(20, execution,
+                   [&](Index i)
+                   {
+                     if (i == 5)
+                     {
+                       throw swm::Error("index 5 failed");
+                     }
+                   }),
+      swm::Error);
+
+    // A progress function that asks to stop: no index starts after it, and swm::Aborted.
+    std::atomic<int> started{ 0 };
+    execution.progress = [](double) { return false; };
+    EXPECT_THROW(swm::parallelFor(100, execution,
+                   [&](Index)
+                   {
+                     ++started;
+                     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                   }),
+      swm::Aborted);
+    EXPECT_LE(started.load(), 2 * threads) << threads << " threads";
   }
 }

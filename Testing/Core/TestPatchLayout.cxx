@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 
 using swm::Index;
@@ -240,18 +241,41 @@ TEST(PatchLayout, TheLayoutReportsProgressAndStopsWhenAsked)
     EXPECT_GT(layout.size(), 20);
     ASSERT_FALSE(reported.empty());
     EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
-    EXPECT_GT(reported.front(), 0.0);
-    EXPECT_LE(reported.back(), 1.0);
+    EXPECT_GT(reported.size(), 7u);
+    // The tries take 0.9 of the layout's progress; growing the patches after them, the rest.
+    EXPECT_DOUBLE_EQ(reported.back(), 0.9);
+  }
 
-    int calls = 0;
-    execution.progress = [&](double)
+  // An abort reaches a try while it lays its lattice: on a mesh where one try takes over a
+  // second here, the layout stops before the first try ends (at 0.9 / 7 of the progress), and
+  // soon after the stop is asked for, not at the try's next stage.
+  using Clock = std::chrono::steady_clock;
+  const Fixture large(swm::testing::torus(900, 300));
+  for (const int threads : { 1, 2 })
+  {
+    swm::Execution execution;
+    execution.threads = threads;
+    double stoppedAt = -1.0;
+    Clock::time_point asked;
+    execution.progress = [&](double fraction)
     {
-      ++calls;
+      if (fraction == 0.0)
+      {
+        return true; // the starts are laid: let the tries begin
+      }
+      if (stoppedAt < 0.0)
+      {
+        stoppedAt = fraction;
+        asked = Clock::now();
+      }
       return false;
     };
     EXPECT_THROW(
-      swm::buildPatches(torus.mesh.points, torus.graph, options, execution), swm::Aborted);
-    EXPECT_GE(calls, 1);
+      swm::buildPatches(large.mesh.points, large.graph, options, execution), swm::Aborted);
+    const double stopping = std::chrono::duration<double>(Clock::now() - asked).count();
+    EXPECT_GT(stoppedAt, 0.0) << threads << " threads";
+    EXPECT_LT(stoppedAt, 0.9 / 7) << threads << " threads";
+    EXPECT_LT(stopping, 0.25) << threads << " threads";
   }
 }
 

@@ -595,6 +595,10 @@ PatchLayout buildPatches(const std::vector<Point3>& points, const MeshGraph& gra
     Dijkstra dijkstra(graph);
     starts = latticeStarts(points, dijkstra, components, order, seedComponent, options);
   }
+  if (execution.progress && !execution.progress(0.0))
+  {
+    throw Aborted();
+  }
   // The tries are independent, each on its own thread with its own workspace; fewer run at once
   // where their workspaces would not fit in LayoutWorkspaceBudget.
   const double workspaceBytes =

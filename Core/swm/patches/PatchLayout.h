@@ -28,7 +28,8 @@ struct PatchOptions
   /// the direction of the first edge, and the spacing follows from the patch size.
   bool seedsAreCenters = false;
   /// Make each patch its centre's whole geodesic Voronoi cell, so that the patches partition
-  /// every component that holds a centre (Departure::PatchPartition). Otherwise each patch is
+  /// every component that holds a centre (Departure::PatchPartition; under a maximum, the cells
+  /// of the centres left out carry nothing). Otherwise each patch is
   /// the disc of the patchSize vertices nearest its centre, as in the paper, and the rest of the
   /// surface carries nothing.
   bool partition = false;
@@ -103,7 +104,8 @@ PatchLayout buildPatches(const std::vector<Point3>& points, const MeshGraph& gra
  * Grows the patches of the given centres as buildPatches() does, without laying a lattice or
  * dropping centres: patch i holds the `patchSize` vertices nearest centres[i] in its Voronoi
  * cell, or fewer when the cell is smaller (a patch size of at least the vertex count gives the
- * whole cells).
+ * whole cells). Under a maximum number of patches, buildPatches()'s whole cells are those among
+ * every centre laid, so growing the centres it kept gives larger ones.
  */
 PatchLayout growPatches(const MeshGraph& graph, const std::vector<Index>& centers, Index patchSize);
 
