@@ -173,9 +173,7 @@ void addBenchCommand(CLI::App& app)
     ->check(CLI::Range(1, 100));
   addChannelCodeOption(command, options->code,
     "The grid's channel code (the paper's experiments keep the paper's repetition)");
-  command->add_option("--threads", s.threads, "Threads for the grid; 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
+  addThreadsOption(command, s.threads, "Threads for the grid; 0 uses all cores");
   command->add_flag("--force", options->force, "Replace results already in the folder");
   command->add_option("--data", s.data, "Folder of the bundled meshes")
     ->check(CLI::ExistingDirectory);

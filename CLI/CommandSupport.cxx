@@ -270,6 +270,13 @@ void PatchOptions::configure(vtkWatermarkPatchFilter* filter) const
   }
 }
 
+void addThreadsOption(CLI::App* command, int& threads, const std::string& what)
+{
+  command->add_option("--threads", threads, what)
+    ->capture_default_str()
+    ->check(CLI::Range(0, 1024));
+}
+
 void addPresetOption(
   CLI::App* command, std::string& preset, std::string& paperChoices, const std::string& what)
 {

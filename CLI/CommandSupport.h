@@ -126,6 +126,10 @@ struct PatchOptions
 void addPresetOption(
   CLI::App* command, std::string& preset, std::string& paperChoices, const std::string& what);
 
+/// The `--threads T` option into `threads` (0 to 1024, 0 for every core); `what` is its help.
+void addThreadsOption(
+  CLI::App* command, int& threads, const std::string& what = "Threads; 0 uses all cores");
+
 /// The filters' `Method` value of a preset name: -1 (from the reference) for an empty one.
 int presetMethod(const std::string& preset);
 

@@ -64,9 +64,7 @@ void EmbedSettings::addTo(CLI::App* command)
     "Whose choices: spectralwatermark, or ohbuchi2002 for the paper as written (contiguous "
     "chips, one sequence for the three axes, plain synthesis, the band from coefficient 0, both "
     "seeds as patch centres); the reference records it");
-  command->add_option("--threads", this->threads, "Threads; 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
+  addThreadsOption(command, this->threads);
 }
 
 Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::string& message,

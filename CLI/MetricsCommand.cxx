@@ -119,9 +119,7 @@ void addMetricsCommand(CLI::App& app)
   command->add_option("--map", options->map,
     "Write DISTORTED with the per-vertex MSDM2 and distance arrays (.vtp or .vtk keep them)");
   command->add_flag("--force", options->force, "Replace the --map file if it exists");
-  command->add_option("--threads", options->threads, "Threads; 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
+  addThreadsOption(command, options->threads);
   command->callback([options]() { runMetrics(*options); });
 }
 

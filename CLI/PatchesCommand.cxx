@@ -94,11 +94,8 @@ void addPatchesCommand(CLI::App& app)
   addPresetOption(command, options->preset, options->paperChoices,
     "Whose layout: spectralwatermark, or ohbuchi2002, where both --seeds are the first two "
     "patch centres and their distance is the lattice spacing");
-  command
-    ->add_option("--threads", options->threads,
-      "Threads (the layout tries several lattice spacings at once); 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
+  addThreadsOption(command, options->threads,
+    "Threads (the layout tries several lattice spacings at once); 0 uses all cores");
   command->add_flag("--force", options->force, "Replace OUTPUT if it exists");
   command->callback([options]() { runPatches(*options); });
 }

@@ -139,9 +139,7 @@ void ReadSettings::addTo(CLI::App* command)
   addPresetOption(command, this->preset, this->paperChoices,
     "The method the reference was made with; by default the one it records (naming the other "
     "fails)");
-  command->add_option("--threads", this->threads, "Threads; 0 uses all cores")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 1024));
+  addThreadsOption(command, this->threads);
   command->add_flag(
     "--no-align", this->noAlign, "The suspect is already in the reference's frame: skip alignment");
   command->add_flag("--no-resample", this->noResample,

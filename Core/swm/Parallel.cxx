@@ -80,7 +80,7 @@ struct IndexRun
   }
 
   /// A worker: takes the next index until none is left or the run stops.
-  void work(const std::function<void(Index, const ShareReport&)>& work)
+  void work(const std::function<void(Index, const ShareReport&)>& body)
   {
     while (!this->Stop.load())
     {
@@ -99,7 +99,7 @@ struct IndexRun
       };
       try
       {
-        work(i, report);
+        body(i, report);
       }
       catch (...)
       {

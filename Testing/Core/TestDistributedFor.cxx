@@ -355,8 +355,9 @@ TEST(ParallelForWithShares, ProgressMovesWhileIndicesRunAndAnAbortReachesThem)
     swm::parallelForWithShares(2, execution, steps);
     EXPECT_EQ(ended.load(), 2);
     ASSERT_FALSE(beforeAnyEnded.empty()) << threads << " threads";
-    EXPECT_GT(beforeAnyEnded.front(), 0.0);
-    EXPECT_LT(beforeAnyEnded.back(), 1.0);
+    // Progress moved before either index ended (a sample taken before the first share is 0).
+    EXPECT_GT(beforeAnyEnded.back(), 0.0) << threads << " threads";
+    EXPECT_LT(beforeAnyEnded.back(), 1.0) << threads << " threads";
 
     // A stop asked for while they run reaches them through report().
     ended = 0;

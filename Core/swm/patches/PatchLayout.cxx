@@ -31,7 +31,8 @@ namespace
 {
 
 /// What one try of a lattice spacing holds per vertex, about: a Dijkstra workspace (41 bytes),
-/// the lattice's two nearest centres (16) and its queue.
+/// the lattice's two nearest centres (16) and its queue. A second try at once added 90 to 99
+/// bytes a vertex to the peak on 0.8 M and 3.1 M vertices (issue-18-layout.md).
 constexpr double LayoutBytesPerVertex = 100.0;
 /// The most the tries that run at once may hold together.
 constexpr double LayoutWorkspaceBudget = 4.0 * (1 << 30);
@@ -283,6 +284,9 @@ struct LatticeStart
   double spacing = 0.0;
   /// The shortest path from `towards` back to `first`, with each vertex's distance from `first`.
   std::vector<std::pair<Index, double>> path;
+  /// Every vertex's distance from `first` (unbounded off the component), kept for the user's
+  /// second seed when a spacing may pass it; empty otherwise.
+  std::vector<double> fromFirst;
 };
 
 /// The lattice starts of all components large enough for a patch, in component order.
@@ -326,6 +330,14 @@ std::vector<LatticeStart> latticeStarts(const std::vector<Point3>& points, Dijks
     {
       start.path.emplace_back(v, dijkstra.distance(v));
     }
+    if (c == seedComponent && !start.seedsAreCenters)
+    {
+      start.fromFirst.assign(dijkstra.graph().numberOfVertices(), Dijkstra::Unbounded);
+      for (const Index v : dijkstra.settledOrder())
+      {
+        start.fromFirst[v] = dijkstra.distance(v);
+      }
+    }
     starts.push_back(std::move(start));
   }
   return starts;
@@ -365,7 +377,6 @@ std::vector<Index> layLattices(Dijkstra& dijkstra, const std::vector<Component>&
   const std::vector<LatticeStart>& starts, Index seedComponent, double spacingFactor,
   double* firstSpacing, const ShareReport& report)
 {
-  const Index n = dijkstra.graph().numberOfVertices();
   Index total = 0;
   for (const LatticeStart& start : starts)
   {
@@ -382,8 +393,7 @@ std::vector<Index> layLattices(Dijkstra& dijkstra, const std::vector<Component>&
     {
       // The second seed is nearer than one spacing: take the vertex one spacing out from the
       // first seed that lies nearest to it.
-      std::vector<double> fromFirst(n, Dijkstra::Unbounded);
-      dijkstra.run({ start.first }, [&](Index v, double d) { return fromFirst[v] = d, true; });
+      const std::vector<double>& fromFirst = start.fromFirst;
       dijkstra.run({ start.towards },
         [&](Index v, double)
         {
