@@ -7,8 +7,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+
+extern char** environ;
 
 namespace swmcli
 {
@@ -70,10 +77,70 @@ std::string describe(const BenchOptions& options)
   return line;
 }
 
+/**
+ * `--only scale`: Benchmarks/Scale/scale_benchmark.py (or its installed copy), which times each
+ * step as its own process of this program under /usr/bin/time -v. On the horse after 2, 3 and
+ * 4 Loop steps (775,730 to 12.4 million vertices) with --horse, else on the bundled 34,835-vertex
+ * bunny after 2 to 4 steps; with --quick, the bunny after 2 steps alone (557,058 vertices) and
+ * no run without the carrier. Run without a shell, so that no path is ever interpreted.
+ */
+void runScaleBenchmark(const BenchOptions& options)
+{
+  namespace fs = std::filesystem;
+  const swmbench::Settings& s = options.settings;
+  std::error_code status;
+  const std::string self = fs::read_symlink("/proc/self/exe", status).string();
+  const std::string source = s.horse.empty()
+    ? (fs::path(dataDirectory(s.data)) / "bunny_closed_34835v.off").string()
+    : s.horse;
+  checkWritableFile((fs::path(s.out) / "scale.md").string(), options.force, {});
+  const char* python = std::getenv("SWM_PYTHON") ? std::getenv("SWM_PYTHON") : "/usr/bin/python3";
+  std::vector<std::string> words = { python,
+    installedResource("scale_benchmark.py", SWM_SOURCE_SCALE_SCRIPT), "--cli", self, "--source",
+    source, "--work", (fs::path(s.out) / "scale-work").string(), "--out", s.out, "--threads",
+    std::to_string(s.threads > 0 ? s.threads : 2), "--steps" };
+  for (const char* step :
+    s.quick ? std::vector<const char*>{ "2" } : std::vector<const char*>{ "2", "3", "4" })
+  {
+    words.emplace_back(step);
+  }
+  if (s.quick)
+  {
+    words.insert(words.end(), { "--baseline-up-to", "0", "--suspects", "1" });
+  }
+  std::vector<char*> arguments;
+  for (std::string& word : words)
+  {
+    arguments.push_back(word.data());
+  }
+  arguments.push_back(nullptr);
+  pid_t child = 0;
+  int result = -1;
+  if (posix_spawn(&child, python, nullptr, nullptr, arguments.data(), environ) == 0)
+  {
+    waitpid(child, &result, 0);
+  }
+  if (!(WIFEXITED(result) && WEXITSTATUS(result) == 0))
+  {
+    throw CommandError(
+      "the scale benchmark failed (" + words[0] + " " + words[1] + "); its messages are above");
+  }
+}
+
 void runBench(BenchOptions& options)
 {
   namespace fs = std::filesystem;
   swmbench::Settings& s = options.settings;
+  if (std::find(options.only.begin(), options.only.end(), "scale") != options.only.end())
+  {
+    if (options.only.size() != 1)
+    {
+      throw CommandError("--only scale runs alone: it times separate processes");
+    }
+    fs::create_directories(s.out);
+    runScaleBenchmark(options);
+    return;
+  }
   if (options.timingOnly)
   {
     options.only.push_back("timing");
@@ -158,8 +225,10 @@ void addBenchCommand(CLI::App& app)
     ->add_option("--only", options->only,
       "Run only some parts: paper, grid, null (unmarked meshes read with the right key), timing, "
       "ablation (each departure from the paper against the paper's choice, on 3 seeds unless "
-      "--seeds is given; hours, and never run unless asked for)")
-    ->check(CLI::IsMember({ "paper", "grid", "null", "timing", "ablation" }));
+      "--seeds is given; hours, and never run unless asked for), scale (embedding and "
+      "extraction on the horse, or the bundled bunny, after 2 to 4 Loop steps, each step a "
+      "process under /usr/bin/time -v; alone, and never run unless asked for)")
+    ->check(CLI::IsMember({ "paper", "grid", "null", "timing", "ablation", "scale" }));
   command->add_option("--attacks", s.attacks,
     "Only these attacks of the grid and the null part, each as its family and level, as the "
     "report names them (\"cropping 50%\", \"subdivision Loop\")");

@@ -46,13 +46,15 @@ target_link_libraries(spectral-watermark
 target_compile_definitions(spectral-watermark
   PRIVATE
     SWM_VERSION="${PROJECT_VERSION}"
-    SWM_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py")
+    SWM_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py"
+    SWM_SOURCE_SCALE_SCRIPT="${PROJECT_SOURCE_DIR}/Benchmarks/Scale/scale_benchmark.py")
 target_compile_options(spectral-watermark PRIVATE ${swm_warning_flags})
 # Installed, the program finds the modules' libraries beside it, wherever the prefix is.
 file(RELATIVE_PATH swm_bin_to_lib "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
 set_property(TARGET spectral-watermark APPEND PROPERTY INSTALL_RPATH "$ORIGIN/${swm_bin_to_lib}")
 install(TARGETS spectral-watermark RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(FILES "${PROJECT_SOURCE_DIR}/Utilities/plot_benchmark.py"
+  "${PROJECT_SOURCE_DIR}/Benchmarks/Scale/scale_benchmark.py"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/SpectralWatermark")
 # The bundled meshes: the demo and the benchmark read them.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/Data/"

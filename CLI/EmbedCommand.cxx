@@ -71,6 +71,12 @@ void runEmbed(const EmbedOptions& options)
   const double alpha = reference->GetFieldData()->GetArray("WatermarkAlpha")->GetTuple1(0);
   const int bandStart =
     static_cast<int>(reference->GetFieldData()->GetArray("WatermarkBandStart")->GetTuple1(0));
+  if (reference->GetNumberOfPoints() != mesh->GetNumberOfPoints())
+  {
+    std::printf("carrier: %lld vertices, on the mesh's surface (the reference holds it, and "
+                "the watermark lives in its spectrum)\n",
+      static_cast<long long>(reference->GetNumberOfPoints()));
+  }
   long long smallest = 0;
   long long largest = 0;
   for (long long p = 0; p < patchCount; ++p)
@@ -113,7 +119,7 @@ void runEmbed(const EmbedOptions& options)
               "3 axes x %lld patches)\n",
     bits + checksumBits, code.c_str(), bandLength * 3 * patchCount, bits + checksumBits, chipRate,
     patchCount);
-  const Displacement moved = vertexDisplacement(reference, watermarked);
+  const Displacement moved = vertexDisplacement(mesh, watermarked);
   std::printf("distortion: RMS vertex displacement %.4f%% of the bounding-box diagonal, "
               "maximum %.4f%%\n",
     moved.rmsPercent, moved.maximumPercent);
@@ -121,7 +127,7 @@ void runEmbed(const EmbedOptions& options)
   if (!options.skipMetrics)
   {
     auto metrics = vtkSmartPointer<vtkMeshDistortion>::New();
-    metrics->SetReferenceData(reference);
+    metrics->SetReferenceData(mesh);
     metrics->SetDistortedData(watermarked);
     metrics->SetNumberOfThreads(options.settings.threads);
     update(metrics);

@@ -4,6 +4,8 @@
 
 #include "vtkMeshDistortion.h"
 #include "vtkSpectralWatermarkEmbed.h"
+#include "vtkWatermarkCarrier.h"
+#include "vtkWatermarkCarrierTransfer.h"
 #include "vtkWatermarkPatchFilter.h"
 
 #include "vtkDataArray.h"
@@ -27,6 +29,7 @@ EmbedSettings::EmbedSettings()
   , bandStart(vtkNew<vtkSpectralWatermarkEmbed>()->GetBandStart())
   , preset(swm::methodName(swm::Method::SpectralWatermark))
   , code(defaultChannelCodeName())
+  , carrierSize(vtkNew<vtkWatermarkCarrier>()->GetTargetNumberOfPoints())
 {
 }
 
@@ -64,6 +67,13 @@ void EmbedSettings::addTo(CLI::App* command)
     "Whose choices: spectralwatermark, or ohbuchi2002 for the paper as written (contiguous "
     "chips, one sequence for the three axes, plain synthesis, the band from coefficient 0, both "
     "seeds as patch centres); the reference records it");
+  command
+    ->add_option("--carrier-size", this->carrierSize,
+      "A mesh of more than twice this many vertices is watermarked through a carrier of about "
+      "this many (a simplification lying on it), which the reference then holds; 0 watermarks "
+      "every mesh itself")
+    ->capture_default_str()
+    ->check(CLI::Range(0LL, 1LL << 40));
   addThreadsOption(command, this->threads);
 }
 
@@ -71,8 +81,12 @@ Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::stri
   const EmbedSettings& settings)
 {
   const auto start = std::chrono::steady_clock::now();
+  auto carrier = vtkSmartPointer<vtkWatermarkCarrier>::New();
+  carrier->SetInputData(mesh);
+  carrier->SetTargetNumberOfPoints(settings.carrierSize);
+  carrier->SetNumberOfThreads(settings.threads);
   auto patches = vtkSmartPointer<vtkWatermarkPatchFilter>::New();
-  patches->SetInputData(mesh);
+  patches->SetInputConnection(carrier->GetOutputPort());
   settings.patches.configure(patches);
   patches->SetMethod(presetMethod(settings.preset));
   patches->SetPaperChoices(settings.paperChoices.c_str());
@@ -89,9 +103,14 @@ Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::stri
   embed->SetPaperChoices(settings.paperChoices.c_str());
   embed->SetChannelCode(channelCodeProperty(settings.code));
   embed->SetNumberOfThreads(settings.threads);
-  update(embed);
+  auto transfer = vtkSmartPointer<vtkWatermarkCarrierTransfer>::New();
+  transfer->SetMeshData(mesh);
+  transfer->SetCarrierConnection(embed->GetOutputPort(1));
+  transfer->SetWatermarkedCarrierConnection(embed->GetOutputPort(0));
+  transfer->SetNumberOfThreads(settings.threads);
+  update(transfer);
   Embedded result;
-  result.watermarked = embed->GetOutput(0);
+  result.watermarked = transfer->GetOutput();
   result.reference = embed->GetOutput(1);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -36,10 +36,11 @@ struct EmbedSettings
   std::string preset;
   std::string paperChoices;
   std::string code;
+  long long carrierSize; ///< vtkWatermarkCarrier's TargetNumberOfPoints; 0: the mesh itself
   int threads = 0;
 
   /// Adds --patch-size, --max-patches, --seeds, --strength, --target-mrms, --chip-rate,
-  /// --band-start, --code, --preset and --threads to a subcommand.
+  /// --band-start, --code, --preset, --carrier-size and --threads to a subcommand.
   void addTo(CLI::App* command);
 };
 
@@ -47,11 +48,15 @@ struct EmbedSettings
 struct Embedded
 {
   vtkSmartPointer<vtkPolyData> watermarked;
+  /// The mesh's carrier (the mesh itself below twice the carrier size) with the patches and
+  /// the layout.
   vtkSmartPointer<vtkPolyData> reference;
-  double seconds = 0.0; ///< patches and embedding
+  double seconds = 0.0; ///< carrier, patches and embedding
 };
 
-/// Patches `mesh` and embeds `message` under `key`; throws CommandError on failure.
+/// Makes the carrier of `mesh` (vtkWatermarkCarrier), patches it, embeds `message` under `key`
+/// and carries the watermark over to `mesh` (vtkWatermarkCarrierTransfer); throws CommandError
+/// on failure.
 Embedded embedMessage(vtkPolyData* mesh, const std::string& key, const std::string& message,
   const EmbedSettings& settings);
 

@@ -8,6 +8,8 @@ set(classes
   vtkSpectralWatermarkEmbed
   vtkSpectralWatermarkExtract
   vtkSpectralWatermarkKeyedAlgorithm
+  vtkWatermarkCarrier
+  vtkWatermarkCarrierTransfer
   vtkWatermarkPatchFilter)
 
 vtk_module_add_module(SpectralWatermark::Filters

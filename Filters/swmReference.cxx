@@ -6,12 +6,16 @@
 
 #include "swm/watermark/Message.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSmartPointer.h"
 
 #include <cmath>
 #include <sstream>
@@ -486,6 +490,64 @@ void removeWatermarkArrays(vtkPolyData* mesh)
     {
       fields->RemoveArray(ReferenceFieldNames[i]);
     }
+  }
+}
+
+namespace
+{
+
+/// Replaces the input's normals by ones computed on the moved points.
+void recomputeNormals(vtkPolyData* mesh, bool pointNormals, bool cellNormals)
+{
+  // vtkPolyDataNormals passes normals it is given straight through (VTK 9.4 on, and ParaView
+  // 5.13's VTK), which would publish the original's normals: it gets the mesh without them.
+  auto bare = vtkSmartPointer<vtkPolyData>::New();
+  bare->ShallowCopy(mesh);
+  bare->GetPointData()->SetNormals(nullptr);
+  bare->GetCellData()->SetNormals(nullptr);
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SetInputData(bare);
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->AutoOrientNormalsOff();
+  normals->NonManifoldTraversalOff();
+  normals->SetComputePointNormals(pointNormals);
+  normals->SetComputeCellNormals(cellNormals);
+  normals->SetOutputPointsPrecision(vtkAlgorithm::DEFAULT_PRECISION);
+  normals->Update();
+  vtkPolyData* computed = normals->GetOutput();
+  if (pointNormals)
+  {
+    vtkDataArray* fresh = computed->GetPointData()->GetNormals();
+    fresh->SetName(mesh->GetPointData()->GetNormals()->GetName());
+    mesh->GetPointData()->SetNormals(fresh);
+  }
+  if (cellNormals)
+  {
+    vtkDataArray* fresh = computed->GetCellData()->GetNormals();
+    fresh->SetName(mesh->GetCellData()->GetNormals()->GetName());
+    mesh->GetCellData()->SetNormals(fresh);
+  }
+}
+
+} // namespace
+
+void writePublished(vtkPolyData* input, const std::vector<swm::Point3>& moved, vtkPolyData* output)
+{
+  output->ShallowCopy(input);
+  auto fieldData = vtkSmartPointer<vtkFieldData>::New();
+  fieldData->DeepCopy(input->GetFieldData());
+  output->SetFieldData(fieldData);
+  auto pointData = vtkSmartPointer<vtkPointData>::New();
+  pointData->ShallowCopy(input->GetPointData());
+  output->GetPointData()->ShallowCopy(pointData);
+  removeWatermarkArrays(output);
+  setPoints(output, moved, input->GetPoints()->GetDataType());
+  const bool pointNormals = input->GetPointData()->GetNormals() != nullptr;
+  const bool cellNormals = input->GetCellData()->GetNormals() != nullptr;
+  if (pointNormals || cellNormals)
+  {
+    recomputeNormals(output, pointNormals, cellNormals);
   }
 }
 

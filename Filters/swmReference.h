@@ -100,6 +100,13 @@ bool resolveDepartures(int property, const char* paperChoices, vtkPolyData* refe
 /// Removes every array the embedding adds from the mesh's point and field data.
 void removeWatermarkArrays(vtkPolyData* mesh);
 
+/**
+ * The mesh to publish: `input`'s cells and arrays with the `moved` points (of the input's
+ * point type), no trace of the watermark (removeWatermarkArrays()), and normals recomputed on
+ * the moved points where the input had them.
+ */
+void writePublished(vtkPolyData* input, const std::vector<Point3>& moved, vtkPolyData* output);
+
 } // namespace bridge
 } // namespace swm
 

@@ -24,6 +24,7 @@ paraview_add_plugin(SpectralWatermark
     OFFMeshReader.xml
     SpectralWatermarkEmbed.xml
     SpectralWatermarkExtract.xml
+    WatermarkCarrier.xml
     WatermarkPatchFilter.xml)
 # Every target of the plugin that reads the XML (the server-manager sources, the help) waits
 # for it.

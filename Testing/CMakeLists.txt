@@ -18,6 +18,7 @@ set(SWM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
 add_executable(swmCoreTests
   Core/TestAlignment.cxx
   Core/TestAttacks.cxx
+  Core/TestCarrier.cxx
   Core/TestChannelCode.cxx
   Core/TestChannelMeasurement.cxx
   Core/TestChipSequence.cxx
@@ -60,6 +61,7 @@ add_executable(swmFilterTests
   Cxx/TestSpectralWatermarkEmbed.cxx
   Cxx/TestSpectralWatermarkExtract.cxx
   Cxx/TestThreadDeterminism.cxx
+  Cxx/TestWatermarkCarrier.cxx
   Cxx/TestWatermarkPatchFilter.cxx)
 target_link_libraries(swmFilterTests
   PRIVATE
@@ -72,6 +74,7 @@ target_link_libraries(swmFilterTests
     VTK::CommonExecutionModel
     VTK::FiltersCore
     VTK::FiltersGeneral
+    VTK::FiltersModeling
     VTK::FiltersSources
     VTK::IOLegacy
     VTK::IOXML

@@ -11,6 +11,25 @@ add_test(NAME bench.quick
     "$<TARGET_FILE:spectral-watermark>")
 set_tests_properties(bench.quick PROPERTIES LABELS "bench" TIMEOUT 900)
 
+# The scale benchmark's small case: the bundled bunny after two Loop steps, through its carrier
+# (two minutes).
+add_test(NAME bench.scale-quick
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchScale.py"
+    "$<TARGET_FILE:spectral-watermark>")
+set_tests_properties(bench.scale-quick PROPERTIES LABELS "bench" TIMEOUT 900)
+
+# The committed scale report is what its raw runs give, byte for byte.
+add_test(NAME bench.scale-report
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Benchmarks/Scale/scale_benchmark.py"
+    --from-raw "${PROJECT_SOURCE_DIR}/Documentation/scale-raw.json"
+    --out "${CMAKE_CURRENT_BINARY_DIR}/scale")
+add_test(NAME bench.scale-report-matches
+  COMMAND "${CMAKE_COMMAND}" -E compare_files
+    "${CMAKE_CURRENT_BINARY_DIR}/scale/scale.md" "${PROJECT_SOURCE_DIR}/Documentation/scale.md")
+set_tests_properties(bench.scale-report PROPERTIES LABELS "bench" FIXTURES_SETUP swm_scale_report)
+set_tests_properties(bench.scale-report-matches PROPERTIES
+  LABELS "bench" FIXTURES_REQUIRED swm_scale_report)
+
 # The benchmark programs run, and the methods they time agree (their times are only printed).
 add_test(NAME bench.programs
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchPrograms.py"

@@ -6,7 +6,12 @@
 #include "vtkConnectivityResample.h"
 #include "vtkMeshAlignPowell.h"
 #include "vtkMeshAttack.h"
+#include "vtkMeshDistortion.h"
+#include "vtkSpectralWatermarkEmbed.h"
 #include "vtkSpectralWatermarkExtract.h"
+#include "vtkWatermarkCarrier.h"
+#include "vtkWatermarkCarrierTransfer.h"
+#include "vtkWatermarkPatchFilter.h"
 
 #include "swmFigures.h"
 #include "swmTestSupport.h"
@@ -16,6 +21,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkLoopSubdivisionFilter.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -201,6 +207,59 @@ TEST(AlignmentPipeline, HorseCaseOnTheLargeBunny)
   expectRecovered(
     pipeline.run(attack(w, { { vtkMeshAttack::SUBDIVISION, vtkMeshAttack::LOOP, 0 } })),
     "large bunny after one Loop subdivision", "large_bunny_loop");
+}
+
+TEST(AlignmentPipeline, ACarriedWatermarkSurvivesSimplificationFarBelowTheCarrier)
+{
+  // The large bunny after one Loop step (139,310 vertices), watermarked through a carrier of
+  // 10,000 at the geometric protocol's MRMS, then simplified to 1% of its vertices (1,393: a
+  // seventh of the carrier), noised and moved. Without the carrier, the mesh's own patches of
+  // 10,000 vertices are 7% of its surface each, and their low frequencies are fine detail.
+  vtkSmartPointer<vtkPolyData> bunny =
+    swmtest::readMesh(swmtest::dataFile("bunny_closed_34835v.off"));
+  vtkNew<vtkLoopSubdivisionFilter> loop;
+  loop->SetInputData(bunny);
+  loop->SetNumberOfSubdivisions(1);
+  loop->Update();
+  vtkPolyData* mesh = loop->GetOutput();
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  vtkNew<vtkWatermarkCarrier> carrier;
+  carrier->SetInputData(mesh);
+  carrier->SetTargetNumberOfPoints(10000);
+  vtkNew<vtkWatermarkPatchFilter> patches;
+  patches->SetInputConnection(carrier->GetOutputPort());
+  vtkNew<vtkSpectralWatermarkEmbed> embed;
+  embed->SetInputConnection(patches->GetOutputPort());
+  embed->SetKey("carrier key");
+  embed->SetMessage("0x0123456789abcdef");
+  embed->SetTargetMRMS(0.00019);
+  vtkNew<vtkWatermarkCarrierTransfer> transfer;
+  transfer->SetMeshData(mesh);
+  transfer->SetCarrierConnection(embed->GetOutputPort(1));
+  transfer->SetWatermarkedCarrierConnection(embed->GetOutputPort(0));
+  swmtest::MessageCatcher catcher(transfer);
+  transfer->Update();
+  ASSERT_EQ(catcher.errors(), "");
+  vtkPolyData* reference = embed->GetOutput(1);
+  EXPECT_LT(reference->GetNumberOfPoints(), 10500);
+  vtkPolyData* published = transfer->GetOutput();
+  ASSERT_EQ(published->GetNumberOfPoints(), n);
+
+  // The target is met on the carrier; the interpolated displacement keeps it on the mesh.
+  vtkNew<vtkMeshDistortion> distortion;
+  distortion->SetReferenceData(mesh);
+  distortion->SetDistortedData(published);
+  distortion->SetComputeMSDM2(false);
+  distortion->Update();
+  const double mrms = distortion->GetOutput()->GetFieldData()->GetArray("MRMS")->GetTuple1(0);
+  std::cout << "MRMS of the mesh watermarked through its carrier: " << mrms << "\n";
+  EXPECT_NEAR(mrms, 0.00019, 0.05 * 0.00019);
+
+  Pipeline pipeline(reference, "carrier key", "0x0123456789abcdef");
+  expectRecovered(pipeline.run(attack(published,
+                    { simplifyTo(1393, n), { vtkMeshAttack::NOISE, 0, 5 },
+                      { vtkMeshAttack::SIMILARITY, 0, 23 } })),
+    "Loop bunny through a 10,000-vertex carrier, simplified to 1%, noise, similarity");
 }
 
 TEST(AlignmentPipeline, HorseCaseWithThePapersMethod)

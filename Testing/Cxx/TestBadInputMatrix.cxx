@@ -10,6 +10,8 @@
 #include "vtkMeshDistortion.h"
 #include "vtkSpectralWatermarkEmbed.h"
 #include "vtkSpectralWatermarkExtract.h"
+#include "vtkWatermarkCarrier.h"
+#include "vtkWatermarkCarrierTransfer.h"
 #include "vtkWatermarkPatchFilter.h"
 
 #include "swmFigures.h"
@@ -216,6 +218,26 @@ std::map<std::string, Slot> inputSlots(const swmtest::Embedded& good)
     filter->SetDistortedData(bad);
     return run(filter.Get());
   };
+  slots["carrier"] = [](vtkPolyData* bad)
+  {
+    vtkNew<vtkWatermarkCarrier> filter;
+    filter->SetInputData(bad);
+    filter->SetTargetNumberOfPoints(1);
+    return run(filter.Get());
+  };
+  // The transfer's three slots, with the bunny as its own carrier in the other two.
+  for (int port = 0; port < 3; ++port)
+  {
+    const char* names[3] = { "mesh", "carrier", "watermarked carrier" };
+    slots[std::string("carrier transfer, ") + names[port]] = [&good, port](vtkPolyData* bad)
+    {
+      vtkNew<vtkWatermarkCarrierTransfer> filter;
+      filter->SetMeshData(port == 0 ? bad : good.reference.Get());
+      filter->SetCarrierData(port == 1 ? bad : good.reference.Get());
+      filter->SetWatermarkedCarrierData(port == 2 ? bad : good.watermarked.Get());
+      return run(filter.Get());
+    };
+  }
   for (int type = vtkMeshAttack::NOISE; type <= vtkMeshAttack::IMPLICIT_REMESHING; ++type)
   {
     slots["attack " + std::to_string(type)] = [type](vtkPolyData* bad)
@@ -267,7 +289,7 @@ TEST(BadInputMatrix, EveryFilterRefusesEveryUnusableInputInEverySlot)
       ++cases;
     }
   }
-  EXPECT_EQ(cases, 10 * 19);
+  EXPECT_EQ(cases, 10 * 23);
   swmtest::recordFigure("bad_input_cases", cases);
 }
 

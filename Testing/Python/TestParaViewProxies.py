@@ -1,7 +1,7 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 SpectralWatermark developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The plugin loads in pvpython and its proxies run: the OFF reader, Watermark Patches and
-Spectral Watermark Embed."""
+"""The plugin loads in pvpython and its proxies run: the OFF reader, Watermark Patches,
+Spectral Watermark Embed, the extraction's three, and Watermark Carrier with its transfer."""
 
 import os
 import sys
@@ -236,3 +236,33 @@ except RuntimeError:
     pass
 check(servermanager.Fetch(from_file, idx=0).GetNumberOfPoints() == 0, 'servermanager.Fetch(from_file, idx=0).GetNumberOfPoints() == 0')
 print("with a key file, neither the trace nor the saved state holds the key")
+
+# Watermark Carrier and Watermark Carrier Transfer: the bunny watermarked through a carrier of
+# about 1,000 vertices, which the reference is; the published bunny keeps its 3,485 vertices,
+# and aligned and resampled onto the carrier it reads without an error.
+carrier = WatermarkCarrier(Input=bunny, TargetNumberOfPoints=1000)
+carrier_embed = SpectralWatermarkEmbed(Input=WatermarkPatches(Input=carrier), Key="carrier key",
+                                       Message="0xc0ffee", TargetMRMS=0.0005)
+published = WatermarkCarrierTransfer(Mesh=bunny, Carrier=OutputPort(carrier_embed, 1),
+                                     WatermarkedCarrier=OutputPort(carrier_embed, 0))
+published.UpdatePipeline()
+carrier_reference = servermanager.Fetch(carrier_embed, idx=1)
+carrier_points = carrier_reference.GetNumberOfPoints()
+check(950 <= carrier_points <= 1050, carrier_points)
+check(carrier_reference.GetFieldData().GetArray("WatermarkCarrierOf").GetValue(0) == 3485,
+      "WatermarkCarrierOf")
+published_mesh = servermanager.Fetch(published)
+original_mesh = servermanager.Fetch(bunny)
+check(published_mesh.GetNumberOfPoints() == 3485, published_mesh.GetNumberOfPoints())
+moved = sum(1 for i in range(3485) if published_mesh.GetPoint(i) != original_mesh.GetPoint(i))
+check(moved == 3485, moved)
+carried = SpectralWatermarkExtract(
+    Reference=OutputPort(carrier_embed, 1), Key="carrier key", ExpectedMessage="0xc0ffee",
+    Suspect=ConnectivityResample(Reference=OutputPort(carrier_embed, 1),
+                                 Suspect=MeshAlignPowell(Suspect=published,
+                                                         Reference=OutputPort(carrier_embed, 1))))
+carried.UpdatePipeline()
+fields = servermanager.Fetch(carried, idx=0).GetFieldData()
+check(fields.GetArray("BitErrors").GetValue(0) == 0, fields.GetArray("BitErrors").GetValue(0))
+check(fields.GetArray("Verified").GetValue(0) == 1, "the carried message is not verified")
+print("Watermark Carrier:", carrier_points, "vertices carry the bunny's watermark")

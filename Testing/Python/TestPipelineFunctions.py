@@ -23,6 +23,7 @@ for name, value in (("patch_size", patches.GetPatchSize()),
                     ("chip_rate", embedder.GetChipRate()), ("strength", embedder.GetStrength()),
                     ("band_start", embedder.GetBandStart()),
                     ("threads", embedder.GetNumberOfThreads()),
+                    ("carrier_size", swm.vtkWatermarkCarrier().GetTargetNumberOfPoints()),
                     ("method", ("spectralwatermark", "ohbuchi2002")[embedder.GetMethod()])):
     if embed_defaults[name].default != value:
         raise AssertionError("embed(%s=%r), but the filter's default is %r"
@@ -78,6 +79,14 @@ mrms = swm.distortion(bunny, targeted, msdm2=False)["mrms"]
 check(abs(mrms / 0.00019 - 1) < 0.005, mrms)
 check(targeted_reference.GetFieldData().GetArray("WatermarkStrength").GetValue(0) != 0.001,
       "the reference records the strength the target took")
+# Through a carrier of about 1,000 vertices: the reference is the carrier, the published mesh
+# keeps the bunny's vertices, and it reads back.
+carried, carrier = swm.embed(bunny, key="python key", message="0xbadc0ffee", carrier_size=1000,
+                             target_mrms=0.0005)
+check(carried.GetNumberOfPoints() == 3485, carried.GetNumberOfPoints())
+check(950 <= carrier.GetNumberOfPoints() <= 1050, carrier.GetNumberOfPoints())
+found = swm.extract(carrier, carried, key="python key", expected="0xbadc0ffee")
+check(found["bit_errors"] == 0 and found["verified"], found)
 remeshed = swm.attack(watermarked, "simplify", ratio=0.5)
 found = swm.extract(reference, remeshed, key="python key", expected="0xbadc0ffee")
 check(found["bit_errors"] <= 2, found)

@@ -25,6 +25,8 @@ from .SpectralWatermarkFilters import (
     vtkMeshDistortion,
     vtkSpectralWatermarkEmbed,
     vtkSpectralWatermarkExtract,
+    vtkWatermarkCarrier,
+    vtkWatermarkCarrierTransfer,
     vtkWatermarkPatchFilter,
 )
 from .SpectralWatermarkIO import vtkMeshFileReader, vtkMeshFileWriter
@@ -122,8 +124,13 @@ _CODES = {"repetition": 0, "convolutional": 1}
 
 def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength=0.001,
           band_start=1, threads=0, method="spectralwatermark", seeds=None, target_mrms=None,
-          code=None, paper_choices=None):
+          code=None, paper_choices=None, carrier_size=50000):
     """Watermark `mesh`; returns (watermarked, reference). Keep the reference and the key.
+
+    A mesh of more than twice carrier_size vertices is watermarked through a carrier of about
+    that many, a simplification lying on it, which the
+    reference then is (see the README's "Large meshes"); carrier_size=0 watermarks every mesh
+    itself.
 
     target_mrms, a fraction of the bounding-box diagonal (0.00019 is the benchmark's geometric
     protocol), embeds at that visibility instead of at `strength`; the reference records the
@@ -143,8 +150,13 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
     if code is not None and str(code).lower() not in _CODES:
         raise SpectralWatermarkError(
             "unknown code %r: the codes are %s" % (code, ", ".join(sorted(_CODES))))
+    mesh = _polydata(mesh)
+    carrier = _local(vtkWatermarkCarrier)
+    carrier.SetInputData(mesh)
+    carrier.SetTargetNumberOfPoints(carrier_size)
+    carrier.SetNumberOfThreads(threads)
     patches = _local(vtkWatermarkPatchFilter)
-    patches.SetInputData(_polydata(mesh))
+    patches.SetInputConnection(carrier.GetOutputPort())
     patches.SetPatchSize(patch_size)
     patches.SetMaximumNumberOfPatches(max_patches)
     patches.SetMethod(_method(method))
@@ -166,8 +178,13 @@ def embed(mesh, key, message, patch_size=0, max_patches=0, chip_rate=0, strength
     if code is not None:
         filt.SetChannelCode(_CODES[str(code).lower()])
     filt.SetNumberOfThreads(threads)
-    _run(filt)
-    return filt.GetOutput(0), filt.GetOutput(1)
+    transfer = _local(vtkWatermarkCarrierTransfer)
+    transfer.SetMeshData(mesh)
+    transfer.SetCarrierConnection(filt.GetOutputPort(1))
+    transfer.SetWatermarkedCarrierConnection(filt.GetOutputPort(0))
+    transfer.SetNumberOfThreads(threads)
+    _run(transfer)
+    return transfer.GetOutput(), filt.GetOutput(1)
 
 
 def extract(reference, suspect, key, expected=None, align=True, resample=True, threads=0,
