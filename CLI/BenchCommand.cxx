@@ -3,6 +3,7 @@
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "Experiments.h"
+#include "ProgressDisplay.h"
 #include "Robustness.h"
 
 #include <CLI/CLI.hpp>
@@ -11,9 +12,12 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 extern char** environ;
 
@@ -90,15 +94,21 @@ void runScaleBenchmark(const BenchOptions& options)
   const swmbench::Settings& s = options.settings;
   std::error_code status;
   const std::string self = fs::read_symlink("/proc/self/exe", status).string();
+  if (status || self.empty())
+  {
+    throw CommandError("cannot find this program's own path (/proc/self/exe), which the scale "
+                       "benchmark runs for each step");
+  }
   const std::string source = s.horse.empty()
     ? (fs::path(dataDirectory(s.data)) / "bunny_closed_34835v.off").string()
     : s.horse;
   checkWritableFile((fs::path(s.out) / "scale.md").string(), options.force, {});
   const char* python = std::getenv("SWM_PYTHON") ? std::getenv("SWM_PYTHON") : "/usr/bin/python3";
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::string> words = { python,
     installedResource("scale_benchmark.py", SWM_SOURCE_SCALE_SCRIPT), "--cli", self, "--source",
     source, "--work", (fs::path(s.out) / "scale-work").string(), "--out", s.out, "--threads",
-    std::to_string(s.threads > 0 ? s.threads : 2), "--steps" };
+    std::to_string(s.threads > 0 ? static_cast<unsigned>(s.threads) : cores), "--steps" };
   for (const char* step :
     s.quick ? std::vector<const char*>{ "2" } : std::vector<const char*>{ "2", "3", "4" })
   {
@@ -115,10 +125,20 @@ void runScaleBenchmark(const BenchOptions& options)
   }
   arguments.push_back(nullptr);
   pid_t child = 0;
-  int result = -1;
-  if (posix_spawn(&child, python, nullptr, nullptr, arguments.data(), environ) == 0)
+  const int spawned = posix_spawnp(&child, python, nullptr, nullptr, arguments.data(), environ);
+  if (spawned != 0)
   {
-    waitpid(child, &result, 0);
+    throw CommandError(std::string("cannot run ") + python + ": " + std::strerror(spawned));
+  }
+  int result = -1;
+  // Ctrl-C interrupts the wait (the program's handler does not restart calls); the script and
+  // its steps get the same signal from the terminal, so the wait goes on until they end.
+  while (waitpid(child, &result, 0) == -1 && errno == EINTR)
+  {
+  }
+  if (ProgressDisplay::interrupted())
+  {
+    throw Interrupted("interrupted (Ctrl-C): the scale benchmark stopped");
   }
   if (!(WIFEXITED(result) && WEXITSTATUS(result) == 0))
   {

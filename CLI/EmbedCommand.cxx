@@ -159,7 +159,8 @@ void addEmbedCommand(CLI::App& app)
     ->required();
   command
     ->add_option("--reference", options->reference,
-      "Reference to write (.vtp): the original mesh with the patches and parameters")
+      "Reference to write (.vtp): the original mesh, or its carrier, with the patches and "
+      "parameters")
     ->required();
   command->add_option("--message", options->message, "0x and hexadecimal digits, or 0b and bits")
     ->required();

@@ -29,8 +29,9 @@ vtkStandardNewMacro(vtkWatermarkCarrier);
 namespace
 {
 
-/// Bins of the clustering grid at most (each holds a quadric: about 1.5 GB at this count).
-constexpr double MaximumClusteringBins = 32.0e6;
+/// Bins of the clustering grid at most (VTK keeps a quadric of 88 bytes for every bin, occupied
+/// or not: about 1.4 GB at this count).
+constexpr double MaximumClusteringBins = 16.0e6;
 
 /**
  * Grid divisions under which about `occupiedBins` bins hold a piece of the surface: bins of

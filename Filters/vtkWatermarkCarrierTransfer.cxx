@@ -49,7 +49,7 @@ int vtkWatermarkCarrierTransfer::RequestData(vtkInformation* vtkNotUsed(request)
   {
     return 0;
   }
-  // Only the mesh's points move; a scan's tens of millions of polygons are not kept.
+  // Only the mesh's points move: its polygons, checked, are dropped before the transfer.
   fine.polygons = swm::PolygonList();
   if (!vtkConnectivityResample::HasSameCells(carrier, watermarked))
   {

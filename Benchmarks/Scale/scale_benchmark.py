@@ -47,8 +47,12 @@ def timed(command):
     result = subprocess.run(["/usr/bin/time", "-v"] + command, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, universal_newlines=True)
     if result.returncode != 0:
-        raise RuntimeError("%s failed (status %d):\n%s%s" % (
-            " ".join(command), result.returncode, result.stdout, result.stderr))
+        # The subcommand and its last words, without this machine's paths.
+        said = [line for line in result.stderr.splitlines()
+                if line.strip() and not line.startswith("\t") and "Command " not in line]
+        raise RuntimeError("%s failed (status %d)%s" % (
+            command[1] if len(command) > 1 else command[0], result.returncode,
+            ": " + said[-1].strip() if said else ""))
     wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([\d:.]+)", result.stderr)
     peak = re.search(r"Maximum resident set size \(kbytes\): (\d+)", result.stderr)
     seconds = 0.0
@@ -92,10 +96,9 @@ def run_case(cli, mesh, vertices, work, name, threads, carrier, attacks, metrics
             out, seconds, mib = timed([cli, "extract", suspect, "--reference", reference,
                                        "--key", KEY, "--expect", MESSAGE, "--json",
                                        "--threads", str(threads)])
-        except RuntimeError as failure:
+        except (RuntimeError, ValueError, AttributeError) as failure:
             # A suspect that could not be made or read is a result too: it is reported.
-            case["suspects"].append({"attack": label, "error": str(failure).splitlines()[0],
-                                     "bit errors": None})
+            case["suspects"].append({"attack": label, "error": str(failure), "bit errors": None})
             continue
         finally:
             if os.path.exists(suspect):
@@ -107,8 +110,6 @@ def run_case(cli, mesh, vertices, work, name, threads, carrier, attacks, metrics
             "bit errors": read["bit_errors"], "detected": read["detected"],
             "verified": read["verified"],
         })
-    for path in (published, reference):
-        os.remove(path)
     return case
 
 
@@ -132,13 +133,24 @@ def measure(args, raw):
               flush=True)
         entry = {"steps": steps, "vertices": vertices, "runs": []}
         methods = [True] + ([False] if vertices <= args.baseline_up_to else [])
+        raw["cases"].append(entry)
         for carrier in methods:
-            run = run_case(args.cli, mesh, vertices, args.work, "loop%d" % steps, args.threads,
-                           carrier, ATTACKS[:args.suspects], args.metrics_up_to)
+            try:
+                run = run_case(args.cli, mesh, vertices, args.work, "loop%d" % steps,
+                               args.threads, carrier, ATTACKS[:args.suspects],
+                               args.metrics_up_to)
+            except (RuntimeError, ValueError, AttributeError) as failure:
+                # An embedding that failed is reported, and the other cases still run.
+                run = {"method": "carrier" if carrier else "own patches", "error": str(failure),
+                       "suspects": []}
+            finally:
+                for suffix in ("-published.ply", "-reference.vtp", "-suspect.ply"):
+                    leftover = os.path.join(args.work, "loop%d%s" % (steps, suffix))
+                    if os.path.exists(leftover):
+                        os.remove(leftover)
             print(json.dumps(run), flush=True)
             entry["runs"].append(run)
-        raw["cases"].append(entry)
-        save(raw, args.out)
+            save(raw, args.out)
         os.remove(mesh)
 
 
@@ -175,6 +187,10 @@ def report(raw, out):
         "|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---|",
     ]
     for case, run in rows:
+        if "error" in run:
+            lines.append("| {:,} | {} | failed: {} |".format(case["vertices"], run["method"],
+                                                            run["error"]) + " |" * 11)
+            continue
         for i, suspect in enumerate(run["suspects"]):
             first = i == 0
             mrms = run.get("MRMS %")
@@ -202,7 +218,7 @@ def report(raw, out):
             run["date"], ", ".join(str(s) for s in run["steps"]),
             ", %.1f min" % run["minutes"] if run.get("minutes") else "",
             ": " + run["note"] if run.get("note") else ""))
-    carried = [(c, r) for c, r in rows if r["method"] == "carrier"]
+    carried = [(c, r) for c, r in rows if r["method"] == "carrier" and "error" not in r]
     lines += ["", "## Growth with n", ""]
     fits = [
         ("embed time", [r["embed seconds"] for _, r in carried], "s"),
@@ -233,11 +249,12 @@ def plot(carried, rows, path):
         return
     figure, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
     for method, marker in (("carrier", "o"), ("own patches", "s")):
-        runs = [(c["vertices"], r) for c, r in rows if r["method"] == method]
+        runs = [(c["vertices"], r) for c, r in rows if r["method"] == method and "error" not in r]
         if not runs:
             continue
         ns = [n for n, _ in runs]
-        read = [(n, r["suspects"][0]) for n, r in runs if "error" not in r["suspects"][0]]
+        read = [(n, r["suspects"][0]) for n, r in runs
+                if r["suspects"] and "error" not in r["suspects"][0]]
         left.loglog(ns, [r["embed seconds"] for _, r in runs], marker + "-",
                     label="embed, " + method)
         left.loglog([n for n, _ in read], [s["extract seconds"] for _, s in read], marker + "--",
@@ -286,15 +303,21 @@ def main():
         if args.add_to:
             with open(args.add_to) as f:
                 raw = json.load(f)
+            if (raw["source"], raw["threads"]) != (os.path.basename(args.source), args.threads):
+                parser.error("--add-to holds runs on %s with %d threads, not on %s with %d" % (
+                    raw["source"], raw["threads"], os.path.basename(args.source), args.threads))
         raw["runs"].append({"steps": args.steps, "date": time.strftime("%Y-%m-%d %H:%M")})
         start = time.time()
         measure(args, raw)
         raw["runs"][-1]["minutes"] = round((time.time() - start) / 60.0, 1)
         save(raw, args.out)
     report(raw, args.out)
+    # A suspect that failed has no bit errors to count, and an embedding that failed no
+    # suspects: both count as lost.
     lost = [(c["vertices"], s["attack"]) for c in raw["cases"] for r in c["runs"]
             for s in r["suspects"] if r["method"] == "carrier" and s["bit errors"] != 0]
-    # (a suspect that failed has None bit errors, and counts as lost)
+    lost += [(c["vertices"], "embedding: " + r["error"]) for c in raw["cases"]
+             for r in c["runs"] if r["method"] == "carrier" and "error" in r]
     for vertices, attack in lost:
         print("bits lost through the carrier: %d vertices, %s" % (vertices, attack),
               file=sys.stderr)

@@ -12,7 +12,7 @@ never carries on with an empty result::
     watermarked, reference = swm.embed(mesh, key="secret", message="0xdeadbeef")
     attacked = swm.attack(watermarked, "noise", amplitude=0.003)
     print(swm.extract(reference, attacked, key="secret")["message"])
-    print(swm.distortion(reference, watermarked))
+    print(swm.distortion(mesh, watermarked))
 """
 
 import warnings
