@@ -58,8 +58,8 @@ packages=(
   # the checks that every public class is documented and no function grows too long, and the
   # plain-VTK build's chroot
   doxygen universal-ctags debootstrap
-  # the plots of the benchmark report
-  python3-matplotlib
+  # the plots of the benchmark report, and GNU time (/usr/bin/time -v) for its scale part
+  python3-matplotlib time
 )
 
 missing=()

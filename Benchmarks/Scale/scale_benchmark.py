@@ -121,6 +121,9 @@ def save(raw, out):
 
 def measure(args, raw):
     """Runs every case of args.steps, adding each to `raw` and saving it as it ends."""
+    if not os.access("/usr/bin/time", os.X_OK):
+        sys.exit("scale_benchmark.py: /usr/bin/time is missing (Debian's package `time`, which "
+                 "Utilities/setup.sh installs); it measures each step's time and memory")
     os.makedirs(args.work, exist_ok=True)
     for steps in args.steps:
         mesh = os.path.join(args.work, "loop%d.ply" % steps)
