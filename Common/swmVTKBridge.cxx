@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
@@ -20,6 +21,8 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <cctype>
@@ -34,23 +37,114 @@ namespace swm
 namespace bridge
 {
 
+namespace
+{
+
+/// Copies the `n` points of `xyz` (3 values each); false at the first point with a coordinate that
+/// is not finite, which `bad` and `value` then give.
+template <typename Value>
+bool copyFinite(
+  const Value* xyz, vtkIdType n, std::vector<Point3>& points, vtkIdType& bad, double& value)
+{
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = static_cast<double>(xyz[3 * i + a]);
+      if (!std::isfinite(x))
+      {
+        bad = i;
+        value = x;
+        return false;
+      }
+      points[i][a] = x;
+    }
+  }
+  return true;
+}
+
+/// Whether every id of a cell array's connectivity lies in [0, points).
+bool idsWithin(vtkDataArray* ids, vtkIdType points)
+{
+  const auto within = [points](const auto* begin, const auto* end)
+  { return std::all_of(begin, end, [points](auto id) { return id >= 0 && id < points; }); };
+  const vtkIdType n = ids->GetNumberOfTuples();
+  if (auto* wide = vtkTypeInt64Array::FastDownCast(ids))
+  {
+    return within(wide->GetPointer(0), wide->GetPointer(0) + n);
+  }
+  if (auto* narrow = vtkTypeInt32Array::FastDownCast(ids))
+  {
+    return within(narrow->GetPointer(0), narrow->GetPointer(0) + n);
+  }
+  return false; // another storage: the cells one by one decide
+}
+
+/// Copies a cell array's offsets or connectivity into the core's indices.
+void copyIds(vtkDataArray* ids, std::vector<Index>& to)
+{
+  to.resize(static_cast<size_t>(ids->GetNumberOfTuples()));
+  if (auto* wide = vtkTypeInt64Array::FastDownCast(ids))
+  {
+    std::copy(wide->GetPointer(0), wide->GetPointer(0) + to.size(), to.begin());
+  }
+  else if (auto* narrow = vtkTypeInt32Array::FastDownCast(ids))
+  {
+    std::copy(narrow->GetPointer(0), narrow->GetPointer(0) + to.size(), to.begin());
+  }
+  else
+  {
+    for (size_t i = 0; i < to.size(); ++i)
+    {
+      to[i] = static_cast<Index>(ids->GetComponent(static_cast<vtkIdType>(i), 0));
+    }
+  }
+}
+
+} // namespace
+
 bool getFinitePoints(vtkPointSet* mesh, std::vector<Point3>& points, std::string& error)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   points.resize(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  vtkIdType bad = -1;
+  double value = 0.0;
+  // Straight from the array where it is plain floats or doubles, as readers make it: a call per
+  // point is most of the time of reading a scan.
+  vtkDataArray* data = n > 0 ? mesh->GetPoints()->GetData() : nullptr;
+  auto* floats = vtkFloatArray::FastDownCast(data);
+  auto* doubles = vtkDoubleArray::FastDownCast(data);
+  bool finite = true;
+  if (floats && floats->GetNumberOfComponents() == 3)
   {
-    mesh->GetPoint(i, points[i].data());
-    for (const double x : points[i])
+    finite = copyFinite(floats->GetPointer(0), n, points, bad, value);
+  }
+  else if (doubles && doubles->GetNumberOfComponents() == 3)
+  {
+    finite = copyFinite(doubles->GetPointer(0), n, points, bad, value);
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n && finite; ++i)
     {
-      if (!std::isfinite(x))
+      mesh->GetPoint(i, points[i].data());
+      for (const double x : points[i])
       {
-        std::ostringstream message;
-        message << "point " << i << " has a coordinate that is not a finite number (" << x << ")";
-        error = message.str();
-        return false;
+        if (finite && !std::isfinite(x))
+        {
+          finite = false;
+          bad = i;
+          value = x;
+        }
       }
     }
+  }
+  if (!finite)
+  {
+    std::ostringstream message;
+    message << "point " << bad << " has a coordinate that is not a finite number (" << value << ")";
+    error = message.str();
+    return false;
   }
   return true;
 }
@@ -59,21 +153,13 @@ PolygonList getPolygons(vtkPolyData* mesh)
 {
   PolygonList polygons;
   vtkCellArray* cells = mesh->GetPolys();
-  if (!cells)
+  if (!cells || cells->GetNumberOfCells() == 0)
   {
     return polygons;
   }
-  polygons.offsets.reserve(cells->GetNumberOfCells() + 1);
-  polygons.connectivity.reserve(cells->GetNumberOfConnectivityIds());
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    it->GetCurrentCell(size, ids);
-    polygons.connectivity.insert(polygons.connectivity.end(), ids, ids + size);
-    polygons.offsets.push_back(static_cast<Index>(polygons.connectivity.size()));
-  }
+  // The core's layout is vtkCellArray's own: offsets, then connectivity.
+  copyIds(cells->GetOffsetsArray(), polygons.offsets);
+  copyIds(cells->GetConnectivityArray(), polygons.connectivity);
   return polygons;
 }
 
@@ -82,9 +168,35 @@ void setPoints(vtkPolyData* mesh, const std::vector<Point3>& points, int dataTyp
   vtkNew<vtkPoints> fresh;
   fresh->SetDataType(dataType);
   fresh->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-  for (size_t i = 0; i < points.size(); ++i)
+  // Straight into the array where it is plain floats or doubles: a call per point is most of
+  // the time of publishing a scan.
+  vtkDataArray* data = fresh->GetData();
+  if (auto* floats = vtkFloatArray::FastDownCast(data))
   {
-    fresh->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+    float* xyz = floats->GetPointer(0);
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        xyz[3 * i + a] = static_cast<float>(points[i][a]);
+      }
+    }
+  }
+  else if (auto* doubles = vtkDoubleArray::FastDownCast(data))
+  {
+    static_assert(sizeof(Point3) == 3 * sizeof(double), "points are packed triples");
+    if (!points.empty())
+    {
+      std::copy(
+        points.front().data(), points.front().data() + 3 * points.size(), doubles->GetPointer(0));
+    }
+  }
+  else
+  {
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      fresh->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+    }
   }
   mesh->SetPoints(fresh);
 }
@@ -96,7 +208,13 @@ std::string describeBadCellIndex(vtkPolyData* mesh)
     { mesh->GetLines(), "line" }, { mesh->GetPolys(), "polygon" }, { mesh->GetStrips(), "strip" } };
   for (const auto& [cells, kind] : arrays)
   {
-    if (!cells)
+    if (!cells || cells->GetNumberOfConnectivityIds() == 0)
+    {
+      continue;
+    }
+    // All the ids at once first (not VTK's cached range, which an edit of the cells may leave
+    // stale); the cells one by one only to name the bad one.
+    if (idsWithin(cells->GetConnectivityArray(), points))
     {
       continue;
     }
@@ -138,13 +256,29 @@ std::string describeMissingPolygons(vtkPolyData* mesh)
   return message.str();
 }
 
-std::string describeZeroArea(const std::vector<Point3>& points, const PolygonList& polygons)
+std::string describeZeroArea(vtkPolyData* mesh, const std::vector<Point3>& points)
 {
-  if (surfaceArea(points, triangulate(polygons)) > 0.0)
+  const std::string none = "its polygons have no area (its points coincide or lie on a line)";
+  vtkCellArray* cells = mesh->GetPolys();
+  if (!cells)
   {
-    return {};
+    return none;
   }
-  return "its polygons have no area (its points coincide or lie on a line)";
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 1; k + 1 < size; ++k)
+    {
+      if (triangleArea(points, { ids[0], ids[k], ids[k + 1] }) > 0.0)
+      {
+        return {};
+      }
+    }
+  }
+  return none;
 }
 
 Execution execution(vtkSpectralWatermarkAlgorithm* filter, double start, double end)

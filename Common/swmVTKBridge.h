@@ -48,9 +48,10 @@ std::string describeBadCellIndex(vtkPolyData* mesh);
 /// message; empty when it has some.
 std::string describeMissingPolygons(vtkPolyData* mesh);
 
-/// Why `polygons` over `points` span no surface, for an error message; empty when their area
-/// is positive.
-std::string describeZeroArea(const std::vector<Point3>& points, const PolygonList& polygons);
+/// Why the polygons of `mesh` over `points` (its points, as getFinitePoints() gives them) span
+/// no surface, for an error message; empty when their area is positive. Stops at the first
+/// triangle of a fan with an area, so it costs nothing on a usable mesh.
+std::string describeZeroArea(vtkPolyData* mesh, const std::vector<Point3>& points);
 
 /// The filter's thread count and progress for the core: the core's progress from 0 to 1 is
 /// reported as the filter's from `start` to `end`, and an abort of the filter stops the core.

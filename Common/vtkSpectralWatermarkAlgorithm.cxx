@@ -816,7 +816,7 @@ void vtkSpectralWatermarkAlgorithm::ReportCollectedErrors()
 
 //------------------------------------------------------------------------------
 bool vtkSpectralWatermarkAlgorithm::ReadSurface(
-  vtkPolyData* mesh, const char* role, swm::SurfaceMesh& surface)
+  vtkPolyData* mesh, const char* role, swm::SurfaceMesh& surface, bool withPolygons)
 {
   if (!mesh)
   {
@@ -832,8 +832,9 @@ bool vtkSpectralWatermarkAlgorithm::ReadSurface(
   std::string why = swm::bridge::describeMissingPolygons(mesh);
   if (why.empty() && swm::bridge::getFinitePoints(mesh, surface.points, why))
   {
-    surface.polygons = swm::bridge::getPolygons(mesh);
-    why = swm::bridge::describeZeroArea(surface.points, surface.polygons);
+    why = swm::bridge::describeZeroArea(mesh, surface.points);
+    surface.polygons =
+      why.empty() && withPolygons ? swm::bridge::getPolygons(mesh) : swm::PolygonList();
   }
   if (!why.empty())
   {

@@ -157,9 +157,11 @@ protected:
   /**
    * Copies `mesh`, which the filter takes on its `role` input ("input", "suspect", ...), into
    * the core's `surface` after the checks of the class description. False, after Fail() with
-   * the reason, when the core cannot use it.
+   * the reason, when the core cannot use it. Without `withPolygons`, the polygons are checked
+   * but not copied: for a filter that only moves points (a scan's polygons are most of it).
    */
-  bool ReadSurface(vtkPolyData* mesh, const char* role, swm::SurfaceMesh& surface);
+  bool ReadSurface(
+    vtkPolyData* mesh, const char* role, swm::SurfaceMesh& surface, bool withPolygons = true);
 #endif
 
   /**

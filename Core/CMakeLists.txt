@@ -14,6 +14,7 @@ add_library(swm_core SHARED
   swm/mesh/Geometry.cxx
   swm/mesh/MeshGraph.cxx
   swm/mesh/TriangleBVH.cxx
+  swm/mesh/UniformGrid.cxx
   swm/multiresolution/Carrier.cxx
   swm/metrics/MSDM2.cxx
   swm/metrics/SurfaceDistance.cxx

@@ -6,6 +6,7 @@
 
 #include "swm/watermark/Message.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -16,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSmartPointer.h"
+#include "vtkTriangleMeshPointNormals.h"
 
 #include <cmath>
 #include <sstream>
@@ -505,6 +507,25 @@ void recomputeNormals(vtkPolyData* mesh, bool pointNormals, bool cellNormals)
   bare->ShallowCopy(mesh);
   bare->GetPointData()->SetNormals(nullptr);
   bare->GetCellData()->SetNormals(nullptr);
+  // A triangle mesh's point normals by VTK's fast path, area-weighted: vtkPolyDataNormals took
+  // 19 s of a 12.4-million-vertex scan's publication, vtkTriangleMeshPointNormals 3 s.
+  const bool triangles = mesh->GetPolys()->IsHomogeneous() == 3 && mesh->GetNumberOfVerts() == 0 &&
+    mesh->GetNumberOfLines() == 0 && mesh->GetNumberOfStrips() == 0;
+  vtkSmartPointer<vtkPolyData> computed;
+  if (pointNormals && triangles)
+  {
+    auto fast = vtkSmartPointer<vtkTriangleMeshPointNormals>::New();
+    fast->SetInputData(bare);
+    fast->Update();
+    vtkDataArray* fresh = fast->GetOutput()->GetPointData()->GetNormals();
+    fresh->SetName(mesh->GetPointData()->GetNormals()->GetName());
+    mesh->GetPointData()->SetNormals(fresh);
+    pointNormals = false;
+  }
+  if (!pointNormals && !cellNormals)
+  {
+    return;
+  }
   auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
   normals->SetInputData(bare);
   normals->SplittingOff();
@@ -515,7 +536,7 @@ void recomputeNormals(vtkPolyData* mesh, bool pointNormals, bool cellNormals)
   normals->SetComputeCellNormals(cellNormals);
   normals->SetOutputPointsPrecision(vtkAlgorithm::DEFAULT_PRECISION);
   normals->Update();
-  vtkPolyData* computed = normals->GetOutput();
+  computed = normals->GetOutput();
   if (pointNormals)
   {
     vtkDataArray* fresh = computed->GetPointData()->GetNormals();

@@ -5,7 +5,6 @@
 #include "swmVTKBridge.h"
 
 #include "swm/mesh/Geometry.h"
-#include "swm/mesh/TriangleBVH.h"
 #include "swm/multiresolution/Carrier.h"
 
 #include "vtkCellArray.h"
@@ -40,7 +39,7 @@ constexpr double MaximumClusteringBins = 16.0e6;
  */
 std::array<int, 3> clusteringDivisions(const swm::SurfaceMesh& mesh, double occupiedBins)
 {
-  const double area = swm::surfaceArea(mesh.points, swm::triangulate(mesh.polygons));
+  const double area = swm::surfaceArea(mesh.points, mesh.polygons);
   const swm::BoundingBox box = swm::boundingBox(mesh.points);
   double side = std::sqrt(area / occupiedBins);
   std::array<int, 3> divisions{};
@@ -154,8 +153,8 @@ int vtkWatermarkCarrier::RequestData(vtkInformation* vtkNotUsed(request),
     return this->Fail(
       "the simplification left no usable surface" + (error.empty() ? std::string() : ": " + error));
   }
-  const swm::TriangleBVH original(mesh.points, mesh.polygons);
-  points = swm::projectOntoSurface(points, original, swm::bridge::execution(this, 0.8, 1.0));
+  points = swm::projectOntoSurface(
+    points, mesh.points, mesh.polygons, swm::bridge::execution(this, 0.8, 1.0));
   output->SetPolys(current->GetPolys());
   swm::bridge::setPoints(output, points, input->GetPoints()->GetDataType());
   auto fields = vtkSmartPointer<vtkFieldData>::New();

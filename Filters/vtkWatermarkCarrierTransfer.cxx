@@ -44,13 +44,13 @@ int vtkWatermarkCarrierTransfer::RequestData(vtkInformation* vtkNotUsed(request)
   swm::SurfaceMesh fine;
   swm::SurfaceMesh before;
   swm::SurfaceMesh after;
-  if (!this->ReadSurface(mesh, "mesh", fine) || !this->ReadSurface(carrier, "carrier", before) ||
+  // Only the mesh's points move: its polygons are checked, not copied.
+  if (!this->ReadSurface(mesh, "mesh", fine, false) ||
+    !this->ReadSurface(carrier, "carrier", before) ||
     !this->ReadSurface(watermarked, "watermarked carrier", after))
   {
     return 0;
   }
-  // Only the mesh's points move: its polygons, checked, are dropped before the transfer.
-  fine.polygons = swm::PolygonList();
   if (!vtkConnectivityResample::HasSameCells(carrier, watermarked))
   {
     return this->Fail("the watermarked carrier is not the carrier moved: their points or "

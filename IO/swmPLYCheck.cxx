@@ -639,7 +639,21 @@ bool checkPLYFile(const std::string& path, std::string& error)
     error = "cannot open the file";
     return false;
   }
-  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // One read of the whole file: a character at a time took 7 s of reading a 620 MB scan.
+  file.seekg(0, std::ios::end);
+  const std::streamoff length = file.tellg();
+  file.seekg(0, std::ios::beg);
+  if (!file || length < 0)
+  {
+    error = "cannot find the file's size";
+    return false;
+  }
+  std::string bytes(static_cast<std::size_t>(length), '\0');
+  if (!file.read(bytes.data(), length))
+  {
+    error = "cannot read the file";
+    return false;
+  }
   const std::size_t headerEnd = endHeaderLine(bytes);
   if (bytes.compare(0, 3, "ply") != 0 || headerEnd == std::string::npos)
   {

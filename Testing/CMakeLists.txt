@@ -35,7 +35,8 @@ add_executable(swmCoreTests
   Core/TestSignedDistance.cxx
   Core/TestSpectrum.cxx
   Core/TestSurfaceDistance.cxx
-  Core/TestTriangleBVH.cxx)
+  Core/TestTriangleBVH.cxx
+  Core/TestUniformGrid.cxx)
 target_link_libraries(swmCoreTests PRIVATE swm_core GTest::gtest_main)
 target_include_directories(swmCoreTests
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core" "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -250,6 +250,21 @@ void parallelFor(Index count, const Execution& execution, const std::function<vo
     count, execution, [&](Index i, const ShareReport&) { work(i); }, false);
 }
 
+void parallelForInChunks(
+  Index count, Index chunkSize, const Execution& execution, const std::function<void(Index)>& work)
+{
+  chunkSize = std::max<Index>(1, chunkSize);
+  parallelFor((count + chunkSize - 1) / chunkSize, execution,
+    [&](Index chunk)
+    {
+      const Index end = std::min(count, (chunk + 1) * chunkSize);
+      for (Index i = chunk * chunkSize; i < end; ++i)
+      {
+        work(i);
+      }
+    });
+}
+
 void parallelForWithShares(Index count, const Execution& execution,
   const std::function<void(Index, const ShareReport&)>& work)
 {

@@ -59,6 +59,14 @@ struct Execution
  */
 void parallelFor(Index count, const Execution& execution, const std::function<void(Index)>& work);
 
+/**
+ * parallelFor() over [0, count) in chunks of `chunkSize` consecutive indices, one chunk per task:
+ * for loops of many cheap indices (a point each), where a task per index would cost more in
+ * scheduling and progress reports than the work. The same contract as parallelFor().
+ */
+void parallelForInChunks(
+  Index count, Index chunkSize, const Execution& execution, const std::function<void(Index)>& work);
+
 /// How work(i) of parallelForWithShares() tells how far it has got: the share of index i done
 /// (0 to 1). It returns false once the run is to stop; the work should then throw swm::Aborted.
 /// Only the thread that runs work(i) may call it.

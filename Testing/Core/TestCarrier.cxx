@@ -58,21 +58,30 @@ std::vector<Point3> pointsOn(const swm::SurfaceMesh& coarse, int perTriangle, un
 
 TEST(Carrier, ProjectionPutsEveryPointOnTheSurfaceAndKeepsThoseOnIt)
 {
-  const swm::SurfaceMesh sphere = swm::testing::icosphere(3);
+  // 20,480 triangles: five chunks of the sweep, so that three threads share it.
+  const swm::SurfaceMesh sphere = swm::testing::icosphere(5);
+  // The hierarchy answers independently of the projection's sweep.
   const swm::TriangleBVH surface(sphere.points, sphere.polygons);
-  std::vector<Point3> points = pointsOn(sphere, 2, 3);
+  std::vector<Point3> points = pointsOn(sphere, 1, 3);
   const size_t onSurface = points.size();
+  // Points off the surface, near and far (up to 30 radii: several sweeps), and at the centre,
+  // as far from every triangle as from any.
   std::mt19937 random(4);
   std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
   for (int i = 0; i < 500; ++i)
   {
-    points.push_back({ coordinate(random), coordinate(random), coordinate(random) });
+    const double reach = i < 450 ? 1.0 : 20.0;
+    points.push_back(
+      { reach * coordinate(random), reach * coordinate(random), reach * coordinate(random) });
   }
+  points.push_back({ 0.0, 0.0, 0.0 });
+  std::vector<Point3> first;
   for (const int threads : { 1, 3 })
   {
     swm::Execution execution;
     execution.threads = threads;
-    const std::vector<Point3> projected = swm::projectOntoSurface(points, surface, execution);
+    const std::vector<Point3> projected =
+      swm::projectOntoSurface(points, sphere.points, sphere.polygons, execution);
     ASSERT_EQ(projected.size(), points.size());
     for (size_t i = 0; i < points.size(); ++i)
     {
@@ -86,7 +95,42 @@ TEST(Carrier, ProjectionPutsEveryPointOnTheSurfaceAndKeepsThoseOnIt)
         EXPECT_LT(moved, 1e-12) << "a point on the surface moved: " << i;
       }
     }
+    if (first.empty())
+    {
+      first = projected;
+    }
+    EXPECT_EQ(projected, first) << threads << " threads";
   }
+}
+
+TEST(Carrier, ProjectionFansPolygonsAndReportsProgressToTheEnd)
+{
+  // A unit square as one quad, and points above and beside it.
+  std::vector<Point3> corners = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+  swm::PolygonList quad;
+  quad.add({ 0, 1, 2, 3 });
+  const std::vector<Point3> points = { { 0.25, 0.75, 0.5 }, { 3.0, 0.5, 0.0 },
+    { -1.0, -1.0, 2.0 } };
+  double last = 0.0;
+  swm::Execution execution;
+  execution.progress = [&](double fraction)
+  {
+    EXPECT_GE(fraction, last);
+    last = fraction;
+    return true;
+  };
+  const std::vector<Point3> projected = swm::projectOntoSurface(points, corners, quad, execution);
+  const std::vector<Point3> expected = { { 0.25, 0.75, 0.0 }, { 1.0, 0.5, 0.0 },
+    { 0.0, 0.0, 0.0 } };
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      EXPECT_NEAR(projected[i][axis], expected[i][axis], 1e-15) << i;
+    }
+  }
+  EXPECT_GT(last, 0.9);
+  EXPECT_LE(last, 1.0);
 }
 
 TEST(Carrier, TheTransferReproducesALinearDisplacementExactlyForAnyThreadCount)
@@ -101,7 +145,8 @@ TEST(Carrier, TheTransferReproducesALinearDisplacementExactlyForAnyThreadCount)
       p[axis] += d[axis];
     }
   }
-  const std::vector<Point3> fine = pointsOn(carrier, 5, 7);
+  // Over 10,000 fine points: several chunks, so that the threads share them.
+  const std::vector<Point3> fine = pointsOn(carrier, 20, 7);
   std::vector<Point3> first;
   for (const int threads : { 1, 2, 5 })
   {
@@ -157,6 +202,10 @@ TEST(Carrier, MismatchedOrEmptyCarriersAreRefused)
     swm::Error);
   EXPECT_THROW(
     swm::transferDisplacement(carrier.points, carrier.points, {}, carrier.points), swm::Error);
-  const swm::TriangleBVH empty(carrier.points, {});
-  EXPECT_THROW(swm::projectOntoSurface(carrier.points, empty), swm::Error);
+  EXPECT_THROW(swm::projectOntoSurface(carrier.points, carrier.points, {}), swm::Error);
+  swm::PolygonList flat;
+  flat.add({ 0, 0, 1 });
+  EXPECT_THROW(swm::projectOntoSurface(carrier.points, carrier.points, flat), swm::Error);
+  std::vector<Point3> notANumber = { { std::nan(""), 0.0, 0.0 } };
+  EXPECT_THROW(swm::projectOntoSurface(notANumber, carrier.points, carrier.polygons), swm::Error);
 }

@@ -14,7 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
+#include "vtkTriangleMeshPointNormals.h"
 
 #include <chrono>
 #include <cmath>
@@ -43,17 +43,16 @@ std::set<std::string> arrayNames(vtkFieldData* data)
   return names;
 }
 
-/// The mesh with point normals computed afresh by vtkPolyDataNormals (unit length, no splitting),
-/// from a copy without the normals it may carry: newer VTKs pass given normals through.
+/// The triangle mesh with point normals computed afresh as the published mesh gets them, by
+/// vtkTriangleMeshPointNormals (area-weighted, unit length), from a copy without the normals it
+/// may carry.
 vtkSmartPointer<vtkPolyData> withComputedNormals(vtkPolyData* mesh)
 {
   auto bare = vtkSmartPointer<vtkPolyData>::New();
   bare->ShallowCopy(mesh);
   bare->GetPointData()->SetNormals(nullptr);
-  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  auto normals = vtkSmartPointer<vtkTriangleMeshPointNormals>::New();
   normals->SetInputData(bare);
-  normals->SplittingOff();
-  normals->ConsistencyOff();
   normals->Update();
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->DeepCopy(normals->GetOutput());

@@ -293,7 +293,7 @@ DistanceGrid signedDistanceGrid(const SurfaceMesh& mesh, double spacing, int pad
 
 double remeshingSpacing(const SurfaceMesh& mesh, double vertexRatio)
 {
-  const double area = surfaceArea(mesh.points, triangulate(mesh.polygons));
+  const double area = surfaceArea(mesh.points, mesh.polygons);
   const double wanted = vertexRatio * static_cast<double>(mesh.numberOfPoints());
   return std::sqrt(1.5 * area / wanted);
 }

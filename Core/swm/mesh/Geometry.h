@@ -44,6 +44,8 @@ TriangleSoup triangulate(const PolygonList& polygons);
 double triangleArea(const std::vector<Point3>& points, const std::array<Index, 3>& t);
 /// The total area of the triangles.
 double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup);
+/// The total area of the polygons' fans, as of triangulate(polygons), without building them.
+double surfaceArea(const std::vector<Point3>& points, const PolygonList& polygons);
 /// The volume enclosed by the triangles, positive when they face outwards (for an open mesh,
 /// that of the cone from its centroid).
 double signedVolume(const std::vector<Point3>& points, const TriangleSoup& soup);

@@ -30,9 +30,45 @@ Vector cross(const Vector& a, const Vector& b)
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 
-/// Squared distance from p to triangle abc, and the barycentric weights of the closest point
-/// (Ericson, Real-Time Collision Detection, 5.1.5). A closest point on an edge or a vertex gets
-/// exact zeros for the other weights.
+double squaredDistanceToBox(
+  const Point3& p, const std::array<double, 3>& low, const std::array<double, 3>& high)
+{
+  double sum = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double d = p[a] < low[a] ? low[a] - p[a] : (p[a] > high[a] ? p[a] - high[a] : 0.0);
+    sum += d * d;
+  }
+  return sum;
+}
+
+/// Whether the segment origin + t direction, t in [0, limit], meets the box (slab test).
+bool segmentMeetsBox(const Point3& origin, const Vector& inverse, double limit,
+  const std::array<double, 3>& low, const std::array<double, 3>& high, double slack)
+{
+  double enter = 0.0;
+  double leave = limit;
+  for (int a = 0; a < 3; ++a)
+  {
+    double t0 = (low[a] - slack - origin[a]) * inverse[a];
+    double t1 = (high[a] + slack - origin[a]) * inverse[a];
+    if (t0 > t1)
+    {
+      std::swap(t0, t1);
+    }
+    // NaN from 0 * inf (origin on a slab face, direction parallel) keeps the old bounds.
+    enter = t0 > enter ? t0 : enter;
+    leave = t1 < leave ? t1 : leave;
+    if (enter > leave)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
 double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c,
   std::array<double, 3>& weights)
 {
@@ -104,45 +140,6 @@ double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3&
   }
   return at(vb / denominator, vc / denominator);
 }
-
-double squaredDistanceToBox(
-  const Point3& p, const std::array<double, 3>& low, const std::array<double, 3>& high)
-{
-  double sum = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double d = p[a] < low[a] ? low[a] - p[a] : (p[a] > high[a] ? p[a] - high[a] : 0.0);
-    sum += d * d;
-  }
-  return sum;
-}
-
-/// Whether the segment origin + t direction, t in [0, limit], meets the box (slab test).
-bool segmentMeetsBox(const Point3& origin, const Vector& inverse, double limit,
-  const std::array<double, 3>& low, const std::array<double, 3>& high, double slack)
-{
-  double enter = 0.0;
-  double leave = limit;
-  for (int a = 0; a < 3; ++a)
-  {
-    double t0 = (low[a] - slack - origin[a]) * inverse[a];
-    double t1 = (high[a] + slack - origin[a]) * inverse[a];
-    if (t0 > t1)
-    {
-      std::swap(t0, t1);
-    }
-    // NaN from 0 * inf (origin on a slab face, direction parallel) keeps the old bounds.
-    enter = t0 > enter ? t0 : enter;
-    leave = t1 < leave ? t1 : leave;
-    if (enter > leave)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-} // namespace
 
 TriangleBVH::TriangleBVH(const std::vector<Point3>& points, const PolygonList& polygons)
   : Points(points)

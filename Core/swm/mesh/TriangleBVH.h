@@ -14,6 +14,14 @@ namespace swm
 {
 
 /**
+ * Squared distance from p to triangle abc, and the barycentric weights of the closest point
+ * (Ericson, Real-Time Collision Detection, 5.1.5). A closest point on an edge or a vertex gets
+ * exact zeros for the other weights; a degenerate triangle answers with its nearest vertex.
+ */
+double squaredDistanceToTriangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c,
+  std::array<double, 3>& weights);
+
+/**
  * A bounding-volume hierarchy over a mesh's triangles, for the ray casts and closest-point
  * queries of alignment and resampling.
  *

@@ -18,16 +18,22 @@
 namespace swm
 {
 
-class TriangleBVH;
-
 /**
- * Each point moved to the nearest point of `surface`. A carrier's vertices are put back onto
- * the mesh it simplifies, so that the reference lies on the original surface and resampling a
- * suspect onto it measures the watermark, not the carrier's approximation error. Points run in
- * parallel; the result does not depend on the thread count.
+ * Each point moved to the nearest point of the surface (`surfacePoints` and the fans of
+ * `surfacePolygons`). A carrier's vertices are put back onto the mesh it simplifies, so that the
+ * reference lies on the original surface and resampling a suspect onto it measures the
+ * watermark, not the carrier's approximation error.
+ *
+ * The surface's triangles are swept against a grid of the points, rather than the points sent
+ * down a hierarchy of the triangles: the points are few (a carrier's 50,000) and the triangles
+ * many (a scan's tens of millions), whose hierarchy would cost more time and memory than the
+ * rest of the carrier. A point with no triangle within a quarter of the points' spacing on the
+ * surface costs one more sweep for each doubling of that radius. Triangles run in parallel; the
+ * result does not depend on the thread count. Throws swm::Error when the surface has no area.
  */
-std::vector<Point3> projectOntoSurface(
-  const std::vector<Point3>& points, const TriangleBVH& surface, const Execution& execution = {});
+std::vector<Point3> projectOntoSurface(const std::vector<Point3>& points,
+  const std::vector<Point3>& surfacePoints, const PolygonList& surfacePolygons,
+  const Execution& execution = {});
 
 /**
  * The fine mesh's points moved by the carrier's displacement (`movedCarrierPoints` minus
