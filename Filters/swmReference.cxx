@@ -511,7 +511,6 @@ void recomputeNormals(vtkPolyData* mesh, bool pointNormals, bool cellNormals)
   // 19 s of a 12.4-million-vertex scan's publication, vtkTriangleMeshPointNormals 3 s.
   const bool triangles = mesh->GetPolys()->IsHomogeneous() == 3 && mesh->GetNumberOfVerts() == 0 &&
     mesh->GetNumberOfLines() == 0 && mesh->GetNumberOfStrips() == 0;
-  vtkSmartPointer<vtkPolyData> computed;
   if (pointNormals && triangles)
   {
     auto fast = vtkSmartPointer<vtkTriangleMeshPointNormals>::New();
@@ -536,7 +535,7 @@ void recomputeNormals(vtkPolyData* mesh, bool pointNormals, bool cellNormals)
   normals->SetComputeCellNormals(cellNormals);
   normals->SetOutputPointsPrecision(vtkAlgorithm::DEFAULT_PRECISION);
   normals->Update();
-  computed = normals->GetOutput();
+  vtkPolyData* computed = normals->GetOutput();
   if (pointNormals)
   {
     vtkDataArray* fresh = computed->GetPointData()->GetNormals();

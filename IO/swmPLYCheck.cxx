@@ -639,7 +639,7 @@ bool checkPLYFile(const std::string& path, std::string& error)
     error = "cannot open the file";
     return false;
   }
-  // One read of the whole file: a character at a time took 7 s of reading a 620 MB scan.
+  // One read of the whole file: a character at a time added 3 s to reading a 620 MB scan.
   file.seekg(0, std::ios::end);
   const std::streamoff length = file.tellg();
   file.seekg(0, std::ios::beg);

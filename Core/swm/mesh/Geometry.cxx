@@ -80,40 +80,18 @@ double similarityScale(const Matrix4& m)
   return std::cbrt(det);
 }
 
-namespace
-{
-/// Calls triangle(p, {a, b, c}) for each triangle of the fans, in order; stops when it returns
-/// false. The one place that says how polygons become triangles.
-template <typename Triangle>
-void forEachFanTriangle(const PolygonList& polygons, Triangle&& triangle)
-{
-  for (Index p = 0; p < polygons.size(); ++p)
-  {
-    const Index begin = polygons.offsets[p];
-    const Index count = polygons.offsets[p + 1] - begin;
-    for (Index k = 1; k + 1 < count; ++k)
-    {
-      if (!triangle(p,
-            std::array<Index, 3>{ polygons.connectivity[begin], polygons.connectivity[begin + k],
-              polygons.connectivity[begin + k + 1] }))
-      {
-        return;
-      }
-    }
-  }
-}
-} // namespace
-
 TriangleSoup triangulate(const PolygonList& polygons)
 {
   TriangleSoup soup;
-  forEachFanTriangle(polygons,
-    [&](Index p, const std::array<Index, 3>& t)
-    {
-      soup.triangles.push_back(t);
-      soup.polygon.push_back(p);
-      return true;
-    });
+  for (Index p = 0; p < polygons.size(); ++p)
+  {
+    forEachFanTriangle(polygons, p,
+      [&](Index, const std::array<Index, 3>& t)
+      {
+        soup.triangles.push_back(t);
+        soup.polygon.push_back(p);
+      });
+  }
   return soup;
 }
 
@@ -190,12 +168,11 @@ double surfaceArea(const std::vector<Point3>& points, const TriangleSoup& soup)
 double surfaceArea(const std::vector<Point3>& points, const PolygonList& polygons)
 {
   double total = 0.0;
-  forEachFanTriangle(polygons,
-    [&](Index, const std::array<Index, 3>& t)
-    {
-      total += triangleArea(points, t);
-      return true;
-    });
+  for (Index p = 0; p < polygons.size(); ++p)
+  {
+    forEachFanTriangle(
+      polygons, p, [&](Index, const std::array<Index, 3>& t) { total += triangleArea(points, t); });
+  }
   return total;
 }
 

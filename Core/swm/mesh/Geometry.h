@@ -37,6 +37,23 @@ struct TriangleSoup
   /// Which polygon each triangle came from.
   std::vector<Index> polygon;
 };
+/**
+ * Calls triangle(corner, {a, b, c}) for each triangle of polygon `p`'s fan from its first
+ * vertex, in order; `corner` is b's place in the connectivity, a number of its own for each
+ * triangle of the mesh. The one place that says how polygons become triangles; a polygon of
+ * fewer than three vertices gives none.
+ */
+template <typename Triangle>
+void forEachFanTriangle(const PolygonList& polygons, Index p, Triangle&& triangle)
+{
+  const Index first = polygons.offsets[p];
+  for (Index corner = first + 1; corner + 1 < polygons.offsets[p + 1]; ++corner)
+  {
+    triangle(corner,
+      std::array<Index, 3>{ polygons.connectivity[first], polygons.connectivity[corner],
+        polygons.connectivity[corner + 1] });
+  }
+}
 /// Fans every polygon from its first vertex; polygons of fewer than three vertices give none.
 TriangleSoup triangulate(const PolygonList& polygons);
 

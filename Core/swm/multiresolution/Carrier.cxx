@@ -85,11 +85,11 @@ std::vector<Point3> projectOntoSurface(const std::vector<Point3>& points,
     }
   }
   const Index m = static_cast<Index>(points.size());
-  std::vector<Nearest> nearest(points.size());
   if (m == 0)
   {
     return {};
   }
+  std::vector<Nearest> nearest(points.size());
   std::vector<std::mutex> locks(points.size());
   std::vector<Index> open(points.size());
   std::iota(open.begin(), open.end(), Index{ 0 });
@@ -124,26 +124,24 @@ std::vector<Point3> projectOntoSurface(const std::vector<Point3>& points,
     parallelForInChunks(polygons, 4096, sweep,
       [&](Index p)
       {
-        const Index begin = surfacePolygons.offsets[p];
-        const Index count = surfacePolygons.offsets[p + 1] - begin;
-        for (Index k = 1; k + 1 < count; ++k)
-        {
-          const Index triangle = begin + k;
-          const Point3& a = surfacePoints[surfacePolygons.connectivity[begin]];
-          const Point3& b = surfacePoints[surfacePolygons.connectivity[begin + k]];
-          const Point3& c = surfacePoints[surfacePolygons.connectivity[begin + k + 1]];
-          Point3 from, to;
-          grownBox(a, b, c, radius, from, to);
-          grid.forEachItemNear(from, to,
-            [&](Index k)
-            {
-              const Index q = open[k];
-              std::array<double, 3> weights;
-              const double squared = squaredDistanceToTriangle(points[q], a, b, c, weights);
-              const std::lock_guard<std::mutex> guard(locks[q]);
-              keepNearer(nearest[q], squared, triangle, weights, a, b, c);
-            });
-        }
+        forEachFanTriangle(surfacePolygons, p,
+          [&](Index triangle, const std::array<Index, 3>& corners)
+          {
+            const Point3& a = surfacePoints[corners[0]];
+            const Point3& b = surfacePoints[corners[1]];
+            const Point3& c = surfacePoints[corners[2]];
+            Point3 from, to;
+            grownBox(a, b, c, radius, from, to);
+            grid.forEachItemNear(from, to,
+              [&](Index k)
+              {
+                const Index q = open[k];
+                std::array<double, 3> weights;
+                const double squared = squaredDistanceToTriangle(points[q], a, b, c, weights);
+                const std::lock_guard<std::mutex> guard(locks[q]);
+                keepNearer(nearest[q], squared, triangle, weights, a, b, c);
+              });
+          });
       });
     // A query whose nearest triangle lies within the radius has met every triangle that could
     // be nearer (each of those reaches its cell); the others try again farther out.
